@@ -1,0 +1,1 @@
+from .mat4 import Mat4Error, read_mat4, write_mat4
