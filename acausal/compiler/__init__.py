@@ -1,0 +1,1 @@
+"""The compiler: one module per stage, each with a printable intermediate form."""

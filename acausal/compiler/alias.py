@@ -1,0 +1,271 @@
+"""Stage 3, alias elimination: remove a = b, a = -b, a = constant and a = parameter.
+
+Connection equations make most of a flat model aliases. Each alias class gets one
+representative (the variable whose attributes matter most: a fixed start value, a stronger
+state_select, then the shorter name); the others are replaced by +-representative in every
+equation, and kept in :attr:`AliasModel.aliases` so every original name is in the result.
+``str(model)`` lists the alias classes and the remaining equations.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import casadi as ca
+
+from ..lang.component import ModelError
+from ..lang.expressions import SX
+from .flatten import FlatEquation, FlatModel, FlatVariable
+
+_SELECT_RANK = {"never": 0, "avoid": 1, "default": 2, "prefer": 3, "always": 4}
+
+
+@dataclass
+class Alias:
+    """name = sign * target (a variable name), or name = value (target None; value a float
+    or a parameter symbol)."""
+
+    name: str
+    sign: float
+    target: str | None
+    value: object = None
+
+    def __str__(self):
+        if self.target is None:
+            return f"{self.name} = {self.value}"
+        return f"{self.name} = {'-' if self.sign < 0 else ''}{self.target}"
+
+
+@dataclass
+class AliasModel:
+    flat: FlatModel
+    variables: dict[str, FlatVariable]        # remaining unknowns
+    equations: list[FlatEquation]
+    initial_equations: list[FlatEquation]
+    aliases: dict[str, Alias]
+
+    def __str__(self):
+        lines = [f"after alias elimination: {len(self.variables)} variables, "
+                 f"{len(self.equations)} equations, {len(self.aliases)} aliases removed"]
+        lines += [f"  alias {a}" for a in self.aliases.values()]
+        lines.append("equations:")
+        lines += [f"  {i}: {e.describe()}" for i, e in enumerate(self.equations)]
+        return "\n".join(lines)
+
+
+def _match_alias(res: SX, is_var):
+    """(a, b, sign) for res = a - sign*b, (a, None, value) for res = a - value, or None."""
+    def term(e):
+        if e.is_symbolic() and is_var(e.name()):
+            return e.name(), 1.0
+        if e.is_op(ca.OP_NEG) and e.dep(0).is_symbolic() and is_var(e.dep(0).name()):
+            return e.dep(0).name(), -1.0
+        return None
+
+    def const(e):
+        if e.is_constant():
+            return float(ca.evalf(e))
+        if e.is_symbolic() and not is_var(e.name()):
+            return e  # a parameter
+        return None
+
+    t = term(res)
+    if t is not None:
+        return t[0], None, 0.0, t[1]
+    if res.is_op(ca.OP_SUB) or res.is_op(ca.OP_ADD):
+        sgn = -1.0 if res.is_op(ca.OP_SUB) else 1.0
+        l, r = res.dep(0), res.dep(1)
+        tl, tr = term(l), term(r)
+        if tl and tr and tl[0] != tr[0]:
+            # tl + sgn*tr = 0  ->  a = -sgn*(sign_r/sign_l) b
+            return tl[0], tr[0], -sgn * tr[1] * tl[1], 1.0
+        if tl and not tr:
+            c = const(r)
+            if c is not None:
+                return tl[0], None, (-sgn * c) * tl[1] if not isinstance(c, SX) else \
+                    (-sgn * tl[1]) * c, 1.0
+        if tr and not tl:
+            c = const(l)
+            if c is not None:
+                # c + sgn*(s_r * b) = 0 -> b = -c/(sgn*s_r)
+                return tr[0], None, (-c / (sgn * tr[1])) if not isinstance(c, SX) else \
+                    (-1.0 / (sgn * tr[1])) * c, 1.0
+    return None
+
+
+def eliminate_aliases(flat: FlatModel) -> AliasModel:
+    table = flat.table
+    variables = flat.variables
+
+    def is_var(name):
+        return name in variables
+
+    # union-find with signs: parent[x] = (p, s) meaning x = s * p
+    parent: dict[str, tuple[str, float]] = {}
+    constant: dict[str, object] = {}   # representative -> constant value (float or SX)
+
+    def find(x):
+        s = 1.0
+        path = []
+        while x in parent:
+            path.append((x, s))
+            p, ps = parent[x]
+            s *= ps
+            x = p
+        return x, s
+
+    keep = []
+    for eq in flat.equations:
+        m = _match_alias(eq.residual, is_var)
+        if m is None:
+            keep.append(eq)
+            continue
+        a, b, value, _ = m
+        va = variables[a]
+        if b is not None and variables[b].variability != va.variability:
+            keep.append(eq)
+            continue
+        if b is None:
+            ra, sa = find(a)
+            val = value / sa if not isinstance(value, SX) else value * (1.0 / sa)
+            if ra in constant:
+                old = constant[ra]
+                if not isinstance(old, SX) and not isinstance(val, SX) and abs(old - val) > \
+                        1e-12 * max(1.0, abs(old)):
+                    raise ModelError(f"inconsistent equations: {eq.describe()} sets {a} to "
+                                     f"{value}, but other equations make it {old * sa}")
+                keep.append(eq)   # redundant: let the structural check report it
+                continue
+            constant[ra] = val
+            continue
+        ra, sa = find(a)
+        rb, sb = find(b)
+        if ra == rb:
+            keep.append(eq)   # a loop of aliases: keep it, the structure stage judges it
+            continue
+        # a = value*b -> sa*ra = value*sb*rb -> ra = (value*sb/sa) rb
+        parent[ra] = (rb, value * sb / sa)
+        if ra in constant:
+            c = constant.pop(ra)
+            f = value * sb / sa
+            cb = c * (1.0 / f) if isinstance(c, SX) else c / f
+            if rb in constant:
+                keep.append(eq)
+                constant[ra] = c
+                del parent[ra]
+                continue
+            constant[rb] = cb
+
+    # choose representatives: rebuild classes and pick the best member
+    classes: dict[str, list[tuple[str, float]]] = {}
+    names = set(parent) | {p for p, _ in parent.values()} | set(constant)
+    for x in names:
+        r, s = find(x)
+        classes.setdefault(r, []).append((x, s))
+    for r in classes:
+        if (r, 1.0) not in classes[r]:
+            classes[r].append((r, 1.0))
+
+    aliases: dict[str, Alias] = {}
+    new_vars = dict(variables)
+    subst_from, subst_to = [], []
+    for r, members in classes.items():
+        members = sorted(set(members), key=lambda m: m[0])
+        if r in constant:
+            c = constant[r]
+            for x, s in members:
+                val = c * s if isinstance(c, SX) else s * c
+                aliases[x] = Alias(x, 1.0, None, val)
+                subst_from.append(variables[x].sym)
+                subst_to.append(SX(val))
+                new_vars.pop(x, None)
+            continue
+        best = min(members, key=lambda m: _rank(variables[m[0]], m[0]))
+        rep, srep = best
+        merged = _merge_attributes([(variables[x], s / srep) for x, s in members], rep)
+        new_vars[rep] = merged
+        for x, s in members:
+            if x == rep:
+                continue
+            sign = s / srep
+            aliases[x] = Alias(x, sign, rep)
+            subst_from.append(variables[x].sym)
+            subst_to.append(sign * variables[rep].sym)
+            new_vars.pop(x, None)
+
+    # derivatives and pre-values of aliases follow their representatives
+    for info in list(table.info.values()):
+        if info.kind in ("der", "pre") and info.base in aliases:
+            a = aliases[info.base]
+            if a.target is None:
+                val = SX(0) if info.kind == "der" else SX(a.value)
+            else:
+                tsym = table.info[a.target].sym
+                val = a.sign * (table.derivative(tsym) if info.kind == "der" else table.pre(tsym))
+            subst_from.append(info.sym)
+            subst_to.append(val)
+
+    def subst(exprs):
+        if not subst_from or not exprs:
+            return exprs
+        return ca.substitute(exprs, subst_from, subst_to)
+
+    kept_res = subst([e.residual for e in keep])
+    init_res = subst([e.residual for e in flat.initial_equations])
+    equations = []
+    for e, r in zip(keep, kept_res):
+        r = ca.simplify(r) if r.is_constant() else r
+        if r.is_zero():
+            continue
+        if r.is_constant():
+            raise ModelError(f"the equation {e.describe()} reduces to {float(ca.evalf(r)):g} = 0 "
+                             f"after connections and aliases are resolved: it contradicts "
+                             f"other equations")
+        equations.append(FlatEquation(r, e.origin, e.text, e.kind))
+    initial_equations = [FlatEquation(r, e.origin, e.text, e.kind)
+                         for e, r in zip(flat.initial_equations, init_res) if not r.is_zero()]
+    # conditions, when-clauses and asserts refer to the representatives too
+    for c in flat.conditions:
+        c.zero = subst([c.zero])[0]
+    for w in flat.whens:
+        w.condition = subst([w.condition])[0]
+        w.reinits = [(_resolve_target(s, aliases, table), subst([v])[0]) for s, v in w.reinits]
+        w.assignments = [(s, subst([v])[0]) for s, v in w.assignments]
+    for a in flat.asserts:
+        a.condition = subst([a.condition])[0]
+    return AliasModel(flat, new_vars, equations, initial_equations, aliases)
+
+
+def _resolve_target(sym, aliases, table):
+    a = aliases.get(sym.name())
+    if a is None:
+        return sym
+    if a.target is None or a.sign != 1.0:
+        raise ModelError(f"reinit({sym.name()}, ...): {sym.name()} is an alias of "
+                         f"{a} and cannot be reinitialised on its own")
+    return table.info[a.target].sym
+
+
+def _rank(v: FlatVariable, name: str):
+    return (0 if v.causality == "input" else 1,
+            -_SELECT_RANK.get(v.state_select, 2),
+            0 if v.fixed and v.start is not None else 1,
+            0 if v.start is not None else 1,
+            name.count("."), len(name), name)
+
+
+def _merge_attributes(members, rep_name) -> FlatVariable:
+    """The representative keeps the strongest attributes of its class (signs applied)."""
+    rep = next(v for v, _ in members if v.name == rep_name)
+    out = FlatVariable(**rep.__dict__)
+    for v, sign in sorted(members, key=lambda m: _rank(m[0], m[0].name)):
+        if out.start is None and v.start is not None:
+            out.start = sign * v.start
+        if v.fixed and v.start is not None and not out.fixed:
+            out.start, out.fixed = sign * v.start, True
+        if _SELECT_RANK.get(v.state_select, 2) > _SELECT_RANK.get(out.state_select, 2):
+            out.state_select = v.state_select
+        if out.nominal is None and v.nominal is not None:
+            out.nominal = abs(v.nominal)
+        if not out.unit and v.unit:
+            out.unit = v.unit
+    return out

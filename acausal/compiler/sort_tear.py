@@ -1,0 +1,164 @@
+"""Stage 6, sort and tear: block lower triangular form of the index-1 system.
+
+A perfect matching of equations to unknowns (Hopcroft-Karp) orients the equation graph;
+its strongly connected components (networkx), in topological order, are the blocks.
+A block of one equation whose unknown enters linearly is solved explicitly,
+v = -r(v=0) / (dr/dv). A larger block (an algebraic loop) is torn with Cellier's heuristic:
+equations that have a single unknown left which they can be solved for explicitly are
+assigned in turn; when none is left, the unknown that occurs in most of the remaining
+equations becomes an iteration (tearing) variable. The unassigned equations are the
+residuals, one per tearing variable. Whether a torn block is linear in its tearing
+variables is decided when it is emitted.
+
+``str(system)`` prints the blocks with their equations, tearing variables and residuals.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import casadi as ca
+import networkx as nx
+
+from ..lang.component import ModelError
+from ..lang.expressions import SX
+from .flatten import FlatEquation
+from .structure import StructuralError, dulmage_mendelsohn, incidence, max_matching
+
+
+@dataclass
+class Block:
+    """Solved unknowns of one strongly connected component.
+
+    explicit: [(unknown, equation index, solution expression)] in evaluation order; for a
+    torn block these are the inner assignments, evaluated once the tearing variables are known.
+    tear: tearing variables; residuals: [(equation index, residual expression)].
+    """
+
+    explicit: list = field(default_factory=list)
+    tear: list = field(default_factory=list)
+    residuals: list = field(default_factory=list)
+
+    @property
+    def size(self):
+        return len(self.explicit) + len(self.tear)
+
+
+@dataclass
+class SortedSystem:
+    equations: list[FlatEquation]
+    unknowns: list[SX]
+    blocks: list[Block]
+
+    @property
+    def torn_blocks(self):
+        return [b for b in self.blocks if b.tear]
+
+    def __str__(self):
+        lines = [f"sorted: {len(self.blocks)} blocks for {len(self.unknowns)} unknowns, "
+                 f"{len(self.torn_blocks)} algebraic loops"]
+        for k, b in enumerate(self.blocks):
+            if not b.tear:
+                v, i, _ = b.explicit[0]
+                lines.append(f"  block {k}: {v.name()} from {self.equations[i].text}")
+            else:
+                lines.append(f"  block {k}: algebraic loop of {b.size} equations, tearing "
+                             f"variables {', '.join(t.name() for t in b.tear)}")
+                for v, i, _ in b.explicit:
+                    lines.append(f"      {v.name()} from {self.equations[i].text}")
+                for i, _ in b.residuals:
+                    lines.append(f"      residual: {self.equations[i].text}")
+        return "\n".join(lines)
+
+
+def solve_for(residual: SX, var: SX):
+    """Explicit solution of residual(var) = 0 if var enters linearly, else None."""
+    J = ca.jacobian(residual, var)
+    if J.is_zero() or ca.depends_on(J, var):
+        return None
+    if J.is_constant() and float(ca.evalf(J)) == 0.0:
+        return None
+    r0 = ca.substitute(residual, var, SX(0))
+    return -r0 / J
+
+
+def sort_and_tear(equations: list[FlatEquation], unknowns: list[SX],
+                  what: str = "the model") -> SortedSystem:
+    n = len(unknowns)
+    if len(equations) != n:
+        raise ModelError(f"{what}: {len(equations)} equations for {n} unknowns")
+    residuals = [e.residual for e in equations]
+    inc = incidence(residuals, unknowns)
+    match = max_matching(n, n, inc)
+    if len(match) != n:
+        over, under = dulmage_mendelsohn(n, n, inc, match)
+        lines = [f"{what} is structurally singular after index reduction"]
+        lines += [f"  over-determined: {equations[i].describe()}" for i in over[:15]]
+        lines += [f"  under-determined: {unknowns[j].name()}" for j in under[:15]]
+        raise StructuralError("\n".join(lines), [equations[i] for i in over],
+                              [unknowns[j] for j in under])
+    eq_of_var = {j: i for i, j in match.items()}
+    g = nx.DiGraph()
+    g.add_nodes_from(range(n))
+    for i, js in enumerate(inc):
+        for j in js:
+            src = eq_of_var[j]
+            if src != i:
+                g.add_edge(src, i)
+    cond = nx.condensation(g)
+    blocks = []
+    for c in nx.lexicographical_topological_sort(cond):
+        members = sorted(cond.nodes[c]["members"])
+        if len(members) == 1:
+            i = members[0]
+            j = match[i]
+            sol = solve_for(residuals[i], unknowns[j])
+            if sol is not None:
+                blocks.append(Block(explicit=[(unknowns[j], i, sol)]))
+            else:
+                blocks.append(Block(tear=[unknowns[j]], residuals=[(i, residuals[i])]))
+            continue
+        blocks.append(_tear(members, [match[i] for i in members], inc, residuals, unknowns))
+    return SortedSystem(equations, unknowns, blocks)
+
+
+def _tear(eqs, vars_, inc, residuals, unknowns) -> Block:
+    vset = set(vars_)
+    eq_vars = {i: [j for j in inc[i] if j in vset] for i in eqs}
+    var_eqs = {j: [] for j in vars_}
+    for i in eqs:
+        for j in eq_vars[i]:
+            var_eqs[j].append(i)
+    unknown = set(vars_)
+    open_eqs = list(eqs)
+    block = Block()
+    cache = {}
+
+    def solution(i, j):
+        if (i, j) not in cache:
+            cache[(i, j)] = solve_for(residuals[i], unknowns[j])
+        return cache[(i, j)]
+
+    while unknown:
+        progress = True
+        while progress:
+            progress = False
+            for i in list(open_eqs):
+                left = [j for j in eq_vars[i] if j in unknown]
+                if len(left) == 1:
+                    sol = solution(i, left[0])
+                    if sol is not None:
+                        block.explicit.append((unknowns[left[0]], i, sol))
+                        unknown.discard(left[0])
+                        open_eqs.remove(i)
+                        progress = True
+        if not unknown:
+            break
+        best = max(sorted(unknown), key=lambda j: (sum(1 for i in var_eqs[j] if i in open_eqs),
+                                                    -j))
+        block.tear.append(unknowns[best])
+        unknown.discard(best)
+    block.residuals = [(i, residuals[i]) for i in open_eqs]
+    if len(block.residuals) != len(block.tear):
+        raise ModelError("internal: tearing produced "
+                         f"{len(block.residuals)} residuals for {len(block.tear)} tearing vars")
+    return block

@@ -1,0 +1,1 @@
+"""Initialisation, integration and events."""

@@ -1,0 +1,447 @@
+"""Stage 9, simulation: integration between events, event location and event iteration.
+
+The run is split into segments at time events (instants known in advance: relations of
+time and parameters, such as a Step's startTime). Each segment is integrated by SUNDIALS
+through ``casadi.integrator`` (CVODES for an ODE, IDAS for an index-1 DAE) on the output grid
+in chunks; between events every condition is frozen, so the integrator sees a smooth model.
+After each chunk the crossing functions are evaluated at the output points: where a
+relation's literal value differs from its frozen value, the crossing is bracketed and the
+bracket refined by re-integrating from its left end on a finer grid until it is narrower
+than ``event_tolerance`` (relative to time). Crossings in both directions are found this way
+(a crossing that goes there and back between two output points is not).
+
+At an event the result gets the left limit, then the event iteration runs (conditions,
+discrete equations, when-clauses with reinit and terminate, until no discrete value
+changes) and the result gets the right limit. ``terminate`` ends the run with status
+'terminated'. A solver failure raises :class:`SimulationError` carrying the result computed
+up to the failure.
+"""
+from __future__ import annotations
+
+import time as _time
+from dataclasses import dataclass
+
+import casadi as ca
+import numpy as np
+
+from ..lang.component import ModelError
+from ..lang.expressions import HOMOTOPY_LAMBDA, _INITIAL, time as TIME
+from ..result import Result
+from .initialize import Initializer
+
+CHUNK = 1000            # output points per integrator call
+MAX_EVENT_ITERATIONS = 50
+
+
+class SimulationError(Exception):
+    """The simulation failed; ``result`` holds what was computed up to the failure."""
+
+    def __init__(self, message, result=None):
+        super().__init__(message)
+        self.result = result
+
+
+@dataclass
+class SimulationOptions:
+    start_time: float
+    stop_time: float
+    interval: float
+    tolerance: float
+    solver: str          # 'cvodes' or 'idas'
+    event_tolerance: float = 1e-12
+
+
+class Simulator:
+    """Compiled numeric functions of one model, reusable for many runs."""
+
+    def __init__(self, compiled):
+        self.compiled = compiled
+        em = compiled.emitted
+        self.em = em
+        a = em.args()
+        self.nx, self.nz = len(em.x), len(em.z)
+        x, z, p, d, t = a
+        self.dae = {"x": x, "z": z, "p": ca.vertcat(p, d), "t": t,
+                    "ode": ca.vertcat(*em.xdot) if em.xdot else ca.SX(0, 1)}
+        if self.nz:
+            self.dae["alg"] = ca.vertcat(*em.alg)
+        fn = em.functions()
+        self.f_out = fn["outputs"]
+        self.f_ode = fn["ode"]
+        cross = ca.vertcat(*em.crossings) if em.crossings else ca.SX(0, 1)
+        self.f_cross = fn["crossings"]
+        self.strict = np.array(em.crossing_strict, dtype=bool)
+        self.cond_idx = np.array([k for k, kind in enumerate(em.d_kinds) if kind == "condition"],
+                                 dtype=int)
+        # time events: crossings that depend on time and parameters/discretes only
+        self.time_only = np.array([not (ca.depends_on(c, x) or ca.depends_on(c, z))
+                                   and ca.depends_on(c, TIME) for c in em.crossings], dtype=bool)
+        self.affine = np.array([bool(to) and not ca.depends_on(ca.jacobian(c, TIME), TIME)
+                                for c, to in zip(em.crossings, self.time_only)], dtype=bool)
+        self.state_cross = ~self.affine
+        self.f_time = ca.Function("time_cross", a, [cross, ca.jacobian(cross, TIME)])
+        # discrete updates, when-clauses
+        self.upd_idx = np.array([k for k, _ in em.discrete_update], dtype=int)
+        self.f_upd = ca.Function("discrete", a, [ca.vertcat(*[e for _, e in em.discrete_update])
+                                                 if em.discrete_update else ca.SX(0, 1)])
+        self.whens = em.whens
+        if em.whens:
+            self.f_whencond = ca.Function("when_cond", a, [ca.vertcat(*[w["condition"]
+                                                                        for w in em.whens])])
+            self.f_when = []
+            for w in em.whens:
+                outs = [e for _, e in w["reinits"]] + [e for _, e in w["assigns"]]
+                self.f_when.append(ca.Function("when", a, [ca.vertcat(*outs) if outs
+                                                           else ca.SX(0, 1)]))
+            self.when_initial = [ca.depends_on(w["condition"], _INITIAL) for w in em.whens]
+        # pre() values: where their base value comes from
+        out_index = {n: k for k, n in enumerate(em.out_names)}
+        table = compiled.flat.table
+        self.pre_map = []
+        for k, (name, kind) in enumerate(zip(em.d_names, em.d_kinds)):
+            if kind == "pre":
+                base = table.info[name].base
+                self.pre_map.append((k, out_index.get(base)))
+        self.i_lambda = em.d_names.index(HOMOTOPY_LAMBDA.name())
+        self.i_initial = em.d_names.index(_INITIAL.name())
+        if self.nz:
+            g = ca.Function("g", [z, x, p, d, t], [self.dae["alg"]])
+            self.alg_solver = ca.rootfinder("alg_solve", "newton", g,
+                                            {"abstol": 1e-12, "max_iter": 50,
+                                             "error_on_fail": True})
+        self.initializer = Initializer(compiled)
+        self.out_names = em.out_names
+
+    # --- helpers --------------------------------------------------------------------------
+    def literal(self, g):
+        return np.where(self.strict, g > 0, g >= 0).astype(float)
+
+    def solve_alg(self, x, z, p, d, t):
+        if not self.nz:
+            return z
+        return np.array(self.alg_solver(z, x, p, d, t)).ravel()
+
+    def integrate(self, t0, x, z, p, d, times, opts):
+        if self.nx == 0:
+            Z = np.column_stack([self.solve_alg(x, z, p, d, t) for t in times]) if self.nz \
+                else np.zeros((0, len(times)))
+            return np.zeros((0, len(times))), Z
+        F = ca.integrator("F", opts.solver, self.dae, float(t0), list(map(float, times)),
+                          self._integrator_options(opts))
+        r = F(x0=x, z0=z, p=np.concatenate([p, d]))
+        X = np.array(r["xf"]).reshape(self.nx, len(times))
+        Z = np.array(r["zf"]).reshape(self.nz, len(times)) if self.nz else \
+            np.zeros((0, len(times)))
+        return X, Z
+
+    def _integrator_options(self, opts):
+        o = {"reltol": opts.tolerance, "abstol": opts.tolerance * 1e-2,
+             "max_num_steps": 100000, "print_stats": False}
+        if opts.solver == "idas":
+            o["calc_ic"] = False
+        return o
+
+    def crossings(self, X, Z, p, D, T):
+        """Crossing function values at many points (columns)."""
+        n = len(T)
+        if not len(self.strict):
+            return np.zeros((0, n))
+        f = self.f_cross.map(n)
+        return np.array(f(X, Z, np.tile(p[:, None], (1, n)), D, np.asarray(T)[None, :]))
+
+    def mismatch(self, G, d):
+        """Columns of G where a state-dependent relation differs from its frozen value."""
+        if not len(self.strict):
+            return np.zeros(G.shape[1], dtype=bool)
+        lit = np.where(self.strict[:, None], G > 0, G >= 0)
+        frozen = d[self.cond_idx][:, None] > 0.5
+        return np.any((lit != frozen) & self.state_cross[:, None], axis=0)
+
+    def next_time_event(self, p, d, t, t_stop):
+        if not np.any(self.affine):
+            return np.inf, []
+        g, dg = self.f_time(np.zeros(self.nx), np.zeros(self.nz), p, d, t)
+        g, dg = np.array(g).ravel(), np.array(dg).ravel()
+        best, which = np.inf, []
+        scale = max(1.0, abs(t), abs(t_stop))
+        for k in np.nonzero(self.affine)[0]:
+            if dg[k] == 0:
+                continue
+            te = t - g[k] / dg[k]
+            if te <= t + 1e-14 * scale:
+                # at or behind us: the relation's frozen value must already be its new side
+                continue
+            if te < best - 1e-14 * scale:
+                best, which = te, [k]
+            elif abs(te - best) <= 1e-14 * scale:
+                which.append(k)
+        return best, which
+
+    # --- event iteration ------------------------------------------------------------------
+    def event_iteration(self, t, x, z, p, d, forced=None, at_init=False):
+        """Returns (x, z, d, terminate_message)."""
+        d = d.copy()
+        x = x.copy()
+        out = np.array(self.f_out(x, z, p, d, t)).ravel()
+        for k, j in self.pre_map:
+            if j is not None:
+                d[k] = out[j]
+            elif at_init:
+                pass
+        terminate = None
+        for _ in range(MAX_EVENT_ITERATIONS):
+            z = self.solve_alg(x, z, p, d, t)
+            new = d.copy()
+            if len(self.cond_idx):
+                g = np.array(self.f_cross(x, z, p, d, t)).ravel()
+                lit = self.literal(g)
+                if forced:
+                    for k, v in forced.items():
+                        lit[k] = v
+                new[self.cond_idx] = lit
+            if len(self.upd_idx):
+                new[self.upd_idx] = np.array(self.f_upd(x, z, p, new, t)).ravel()
+            reinit = False
+            if self.whens:
+                c_new = np.array(self.f_whencond(x, z, p, new, t)).ravel() > 0.5
+                c_old = np.array(self.f_whencond(x, z, p, d, t)).ravel() > 0.5
+                for k, w in enumerate(self.whens):
+                    fire = (c_new[k] and self.when_initial[k]) if at_init else \
+                        (c_new[k] and not c_old[k])
+                    if not fire:
+                        continue
+                    vals = np.array(self.f_when[k](x, z, p, new, t)).ravel()
+                    nr = len(w["reinits"])
+                    for (ix, _), v in zip(w["reinits"], vals[:nr]):
+                        x[ix] = v
+                        reinit = True
+                    for (idx, _), v in zip(w["assigns"], vals[nr:]):
+                        new[idx] = v
+                    if w["terminate"]:
+                        terminate = w["terminate"]
+            changed = not np.array_equal(new, d)
+            # pre(v) := v for the next iteration
+            out = np.array(self.f_out(x, z, p, new, t)).ravel()
+            for k, j in self.pre_map:
+                if j is not None:
+                    new[k] = out[j]
+            d = new
+            forced = None
+            if not changed and not reinit:
+                break
+            at_init = False if not at_init else at_init
+        else:
+            raise SimulationError(f"the event iteration at t = {t:.10g} did not converge after "
+                                  f"{MAX_EVENT_ITERATIONS} iterations (conditions keep "
+                                  f"switching): " + "; ".join(self.em.crossing_text[:5]))
+        z = self.solve_alg(x, z, p, d, t)
+        return x, z, d, terminate
+
+    # --- the run --------------------------------------------------------------------------
+    def initial_d(self, p):
+        em = self.em
+        fv = self.compiled.flat.variables
+        d = np.zeros(len(em.d))
+        table = self.compiled.flat.table
+        for k, (name, kind) in enumerate(zip(em.d_names, em.d_kinds)):
+            if kind in ("discrete", "input"):
+                s = fv[name].start
+                d[k] = 0.0 if s is None else float(s)
+            elif kind == "pre":
+                v = fv.get(table.info[name].base)
+                d[k] = 0.0 if v is None or v.start is None else float(v.start)
+        d[self.i_lambda] = 1.0
+        return d
+
+    def run(self, opts: SimulationOptions, p: np.ndarray, progress=None) -> Result:
+        t0, tf = opts.start_time, opts.stop_time
+        n_grid = int(np.floor((tf - t0) / opts.interval + 1e-9))
+        grid = t0 + opts.interval * np.arange(1, n_grid + 1)
+        if len(grid) == 0 or grid[-1] < tf - 1e-12 * max(1, abs(tf)):
+            grid = np.append(grid, tf)
+        grid[-1] = min(grid[-1], tf)
+        rows_t, rows_x, rows_z, rows_d = [], [], [], []
+        events = []
+
+        def record(t, x, z, d):
+            rows_t.append(t), rows_x.append(x), rows_z.append(z), rows_d.append(d)
+
+        def record_many(T, X, Z, d):
+            for k in range(len(T)):
+                record(T[k], X[:, k], Z[:, k], d)
+
+        status, message = "ok", ""
+        t = t0
+        # initialisation: fixed point of discrete values around the continuous solution
+        d = self.initial_d(p)
+        d[self.i_initial] = 1.0
+        x = np.zeros(self.nx)
+        z = np.zeros(self.nz)
+        prev = None
+        for _ in range(MAX_EVENT_ITERATIONS):
+            x, z = self.initializer.solve(p, d, t)
+            x, z, d_new, term = self.event_iteration(t, x, z, p, d, at_init=True)
+            if prev is not None and np.array_equal(d_new, prev):
+                d = d_new
+                break
+            prev, d = d_new, d_new
+        d[self.i_initial] = 0.0
+        x, z = self.initializer.solve(p, d, t) if self.nx or self.nz else (x, z)
+        record(t, x, z, d.copy())
+        wall0 = _time.perf_counter()
+        try:
+            while t < tf - 1e-14 * max(1.0, abs(tf)):
+                te, which = self.next_time_event(p, d, t, tf)
+                seg_end = min(te, tf)
+                pts = grid[(grid > t + 1e-14 * max(1, abs(t))) & (grid < seg_end - 1e-14 *
+                                                                   max(1, abs(seg_end)))]
+                pts = np.append(pts, seg_end)
+                state_event = None
+                for c0 in range(0, len(pts), CHUNK):
+                    chunk = pts[c0:c0 + CHUNK]
+                    X, Z = self._integrate_safely(t, x, z, p, d, chunk, opts, record_many)
+                    D = np.tile(d[:, None], (1, len(chunk)))
+                    bad = self.mismatch(self.crossings(X, Z, p, D, chunk), d) \
+                        if np.any(self.state_cross) else np.zeros(len(chunk), dtype=bool)
+                    if np.any(bad):
+                        k = int(np.argmax(bad))
+                        if k > 0:
+                            record_many(chunk[:k], X[:, :k], Z[:, :k], d)
+                            t, x, z = chunk[k - 1], X[:, k - 1], Z[:, k - 1]
+                        state_event = self._locate(t, x, z, p, d, chunk[k], opts)
+                        break
+                    record_many(chunk, X, Z, d)
+                    t, x, z = chunk[-1], X[:, -1], Z[:, -1]
+                    if progress:
+                        progress(t)
+                if state_event is not None:
+                    t, x, z = state_event
+                    forced = None
+                    kind = "state event"
+                elif seg_end == te and te <= tf:
+                    # time event at the end of this segment: the relations flip to the side
+                    # their slope points to
+                    g, dg = self.f_time(x, z, p, d, t)
+                    dg = np.array(dg).ravel()
+                    forced = {int(k): float(dg[k] > 0) for k in which}
+                    kind = "time event"
+                else:
+                    continue
+                # the left limit is already recorded at t (last integration point)
+                if not rows_t or rows_t[-1] != t:
+                    record(t, x, z, d.copy())
+                x, z, d, term = self.event_iteration(t, x, z, p, d, forced)
+                events.append((t, kind))
+                record(t, x, z, d.copy())
+                if term:
+                    status, message = "terminated", term
+                    break
+        except SimulationError as e:
+            result = self._result(rows_t, rows_x, rows_z, rows_d, p, "failed", str(e), events)
+            raise SimulationError(str(e), result) from None
+        wall = _time.perf_counter() - wall0
+        res = self._result(rows_t, rows_x, rows_z, rows_d, p, status, message, events)
+        res.wall_time = wall
+        return res
+
+    def _integrate_safely(self, t, x, z, p, d, chunk, opts, record_many):
+        """Integrate; on a solver failure keep what can be computed and raise."""
+        try:
+            return self.integrate(t, x, z, p, d, chunk, opts)
+        except RuntimeError as err:
+            first = str(err).strip().splitlines()[-1][:300]
+            # find the last output point that can be reached, recording up to it
+            lo, hi = 0, len(chunk)
+            t_ok, x_ok, z_ok = t, x, z
+            while hi - lo > 1:
+                mid = (lo + hi) // 2
+                try:
+                    X, Z = self.integrate(t_ok, x_ok, z_ok, p, d, chunk[lo:mid], opts)
+                except RuntimeError:
+                    hi = mid
+                    continue
+                record_many(chunk[lo:mid], X, Z, d)
+                t_ok, x_ok, z_ok = chunk[mid - 1], X[:, -1], Z[:, -1]
+                lo = mid
+            raise SimulationError(self._failure_message(t_ok, x_ok, z_ok, p, d, chunk[lo],
+                                                        first)) from None
+
+    def _failure_message(self, t, x, z, p, d, t_fail, detail):
+        lines = [f"the solver failed between t = {t:.10g} and t = {t_fail:.10g}: {detail}"]
+        if self.nx:
+            xdot = np.array(self.f_ode(x, z, p, d, t)).ravel()
+            scale = np.abs(xdot) / (np.abs(x) + 1e-3)
+            worst = np.argsort(-np.nan_to_num(scale, nan=np.inf))[:5]
+            lines.append("fastest-changing states at the last good point: " + ", ".join(
+                f"{self.em.x_names[k]} = {x[k]:.4g} (der = {xdot[k]:.4g})" for k in worst))
+        lines.append("the result up to that time is kept")
+        return "\n".join(lines)
+
+    def _locate(self, t_a, x_a, z_a, p, d, t_b, opts):
+        """Narrow a crossing bracketed by (t_a, t_b]; return the state just past it."""
+        tol = opts.event_tolerance * max(1.0, abs(t_b))
+        xb, zb = None, None
+        for _ in range(60):
+            pts = np.linspace(t_a, t_b, 17)[1:]
+            X, Z = self.integrate(t_a, x_a, z_a, p, d, pts, opts)
+            D = np.tile(d[:, None], (1, len(pts)))
+            bad = self.mismatch(self.crossings(X, Z, p, D, pts), d)
+            k = int(np.argmax(bad)) if np.any(bad) else len(pts) - 1
+            t_b, xb, zb = pts[k], X[:, k], Z[:, k]
+            if k > 0:
+                t_a, x_a, z_a = pts[k - 1], X[:, k - 1], Z[:, k - 1]
+            if t_b - t_a <= tol:
+                break
+        return t_b, xb, zb
+
+    def _result(self, T, X, Z, D, p, status, message, events):
+        n = len(T)
+        if n == 0:
+            data = np.zeros((0, len(self.out_names)))
+        else:
+            Xm = np.column_stack(X) if self.nx else np.zeros((0, n))
+            Zm = np.column_stack(Z) if self.nz else np.zeros((0, n))
+            Dm = np.column_stack(D) if len(D[0]) else np.zeros((0, n))
+            f = self.f_out.map(n)
+            data = np.array(f(Xm, Zm, np.tile(p[:, None], (1, n)), Dm,
+                              np.asarray(T)[None, :])).T
+        fv = self.compiled.flat.variables
+        names = list(self.out_names)
+        units = {k: v.unit for k, v in fv.items() if v.unit}
+        desc = {k: v.description for k, v in fv.items() if v.description}
+        params = dict(zip(self.em.p_names, map(float, p)))
+        return Result(np.asarray(T, dtype=float), names, data, units=units, descriptions=desc,
+                      parameters=params, model_name=self.compiled.name, status=status,
+                      message=message, events=events)
+
+
+def parameter_vector(compiled, overrides: dict | None = None) -> np.ndarray:
+    """Parameter values (defaults, with overrides by name), checked like at build time."""
+    from ..compiler.instantiate import check_parameters
+    em = compiled.emitted
+    values = dict(compiled.tree.values)
+    if overrides:
+        for name, v in overrides.items():
+            if name in values:
+                values[name] = float(v)
+                continue
+            p = compiled.tree.parameters.get(name)
+            if p is None:
+                import difflib
+                hint = difflib.get_close_matches(name, list(values), n=4)
+                raise ModelError(f"unknown parameter '{name}'" +
+                                 (f"; did you mean {', '.join(hint)}?" if hint else ""))
+            flat = np.broadcast_to(np.asarray(v, dtype=float), (len(p.elements),)).ravel()
+            for (ename, _, _), val in zip(p.elements, flat):
+                values[ename] = float(val)
+        bound = set(compiled.tree.bindings)
+        changed = {k for k in values if values[k] != compiled.tree.values.get(k)}
+        if bound and changed:
+            # re-evaluate parameters bound to changed ones
+            from ..compiler.instantiate import _evaluate_bindings
+            fresh = {k: v for k, v in values.items() if k not in bound or k in changed}
+            _evaluate_bindings(fresh, {k: compiled.tree.bindings[k] for k in bound
+                                       if k not in changed}, compiled.tree.table)
+            values = fresh
+        check_parameters(compiled.tree, values)
+    return np.array([values[n] for n in em.p_names], dtype=float)

@@ -1,0 +1,1 @@
+"""Component libraries mirroring the Modelica Standard Library (import name acausal.library)."""

@@ -1,0 +1,1 @@
+"""Modelica.Blocks: input/output blocks (import name acausal.library.blocks)."""

@@ -1,0 +1,1 @@
+"""Modelica.Electrical (import name acausal.library.electrical)."""

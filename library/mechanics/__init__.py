@@ -1,0 +1,1 @@
+"""Modelica.Mechanics (import name acausal.library.mechanics)."""
