@@ -1,6 +1,7 @@
 """Result container, CSV and MAT files: access, filters, bit-exact round trips,
 the binTrans layout cross-checked with scipy.io.loadmat, error messages."""
 
+import importlib
 import os
 
 import numpy as np
@@ -141,7 +142,7 @@ def test_csv_round_trip_is_bit_exact(tmp_path):
 
 
 def test_csv_blocks_do_not_change_the_text(tmp_path, monkeypatch):
-    import acausal.result.result as module
+    module = importlib.import_module("acausal.result.result")
     r = _awkward_result(n=50)
     r.to_csv(tmp_path / "one.csv")
     monkeypatch.setattr(module, "_CSV_BLOCK_VALUES", 7)      # one row per block
