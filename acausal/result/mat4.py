@@ -94,7 +94,7 @@ def read_mat4(path: str | os.PathLike, names: Iterable[str] | None = None
                 raise Mat4Error(
                     f"{path}: matrix '{name}' (header at byte {pos}) is truncated: "
                     f"{shape[0]}x{shape[1]} {dtype.name} needs {nbytes} bytes of data "
-                    f"from byte {start}, the file ends after {size - start}")
+                    f"from byte {start}, but only {size - start} follow")
             if wanted is not None and name not in wanted:
                 f.seek(nbytes, os.SEEK_CUR)
             else:

@@ -365,13 +365,13 @@ class Result:
         line and column for malformed input."""
         path = os.fspath(path)
         header, delim = _read_csv_header(path)
+        it = _time_column(header)
         try:
             values = _load_numbers_fast(path, delim, len(header))
         except ValueError:
             values = None
-        if values is None or not _time_ok(values[:, _time_column(header)]):
-            values = _load_numbers_checked(path, delim, header)
-        it = _time_column(header)
+        if values is None or not _time_ok(values[:, it]):
+            values = _load_numbers_checked(path, delim, header)   # raises with line and column
         names = header[:it] + header[it + 1:]
         data = np.delete(values, it, axis=1) if it else values[:, 1:]
         return cls(values[:, it], names, data)

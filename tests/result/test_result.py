@@ -367,3 +367,18 @@ def test_mat_error_for_column_out_of_range(tmp_path):
                            [[0.0, 1.0], [2.0, 3.0]])
     with pytest.raises(ResultFileError, match="'x' refers to column 5 of data_2, which has 2"):
         Result.from_mat(path)
+
+
+def test_dymat_reads_our_files(tmp_path):
+    """DyMat (an independent Dymola/OpenModelica result reader) resolves every
+    variable, alias and parameter of our MAT files; skipped when not installed."""
+    dymat = pytest.importorskip("DyMat")
+    r = _awkward_result()
+    r.to_mat(tmp_path / "r.mat")
+    d = dymat.DyMatFile(str(tmp_path / "r.mat"))
+    assert sorted(d.names()) == sorted(r.names + list(r.parameters))
+    for nm in r.names:
+        np.testing.assert_array_equal(d.data(nm), r[nm])
+        np.testing.assert_array_equal(d.abscissa(nm, valuesOnly=True), r.time)
+    for nm, value in r.parameters.items():
+        assert d.data(nm).tolist() == [value, value]
