@@ -1,1 +1,9 @@
-"""Modelica.Blocks: input/output blocks (import name acausal.library.blocks)."""
+"""Modelica.Blocks: input/output blocks (import name acausal.library.blocks).
+
+Sub-packages mirror MSL's, in lower case: ``interfaces``, ``sources``, ``math``,
+``continuous``, ``nonlinear``, ``logical``, ``routing``, ``types`` (``tables`` is separate).
+``from acausal.library.blocks import sources; sources.Sine(f=2)``.
+"""
+from . import interfaces, sources, types  # noqa: F401
+
+__all__ = ["interfaces", "sources", "types"]
