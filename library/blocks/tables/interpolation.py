@@ -304,9 +304,10 @@ def _section_coefficients(x, y, smoothness):
 def _poly_eval(c, v, derivative):
     """sum_k c[..., k] d^j/dv^j v^k for coefficient arrays c (..., 4)."""
     out = np.zeros(np.broadcast_shapes(c.shape[:-1], np.shape(v)))
-    for k in range(3, derivative - 1, -1):
-        fac = math.factorial(k) // math.factorial(k - derivative)
-        out = out * v + fac * c[..., k]
+    with np.errstate(over="ignore", invalid="ignore"):   # huge values -> inf
+        for k in range(3, derivative - 1, -1):
+            fac = math.factorial(k) // math.factorial(k - derivative)
+            out = out * v + fac * c[..., k]
     return out
 
 
@@ -381,6 +382,20 @@ class _Pieces:
         origin.append(self.bp[-1])
         self.coef = np.array(coefs)
         self.origin = np.array(origin, dtype=float)
+
+
+def _check_finite(pieces, x, source):
+    """Differences of huge table values may overflow: refuse such tables."""
+    with np.errstate(over="ignore", invalid="ignore"):
+        steps = np.diff(x)
+    if not np.all(np.isfinite(steps)):
+        raise TableFileError(
+            "the steps of the first column overflow (|t[i+1] - t[i]| too "
+            "large to represent)", source)
+    if not np.all(np.isfinite(pieces.coef)):
+        raise TableFileError(
+            "the table values are too large to interpolate (the polynomial "
+            "coefficients overflow)", source)
 
 
 def _as_1d(t):
@@ -483,13 +498,21 @@ class TimeTable:
         if self._single:
             self._row = y[0].copy()
             return
-        if self._periodic and not x[-1] - x[0] > 0:
+        if self._periodic and not x[-1] > x[0]:
             raise TableFileError(
                 f"table does not have a positive period (t_max - t_min = "
                 f"{x[-1] - x[0]!r}) for periodic extrapolation", source)
-        self._p = _Pieces(x, y, self.smoothness, self.extrapolation)
-        self._T = float(x[-1] - x[0])
-        self._Es = self.shiftTime + self.timeScale * self._p.bp
+        with np.errstate(over="ignore", invalid="ignore"):
+            self._p = _Pieces(x, y, self.smoothness, self.extrapolation)
+            # period in table units (0 when not periodic: n is always 0)
+            self._T = float(x[-1] - x[0]) if self._periodic else 0.0
+            self._Es = self.shiftTime + self.timeScale * self._p.bp
+        _check_finite(self._p, x, source)
+        if not (np.all(np.isfinite(self._Es)) and math.isfinite(self._T)
+                and math.isfinite(self._T * self.timeScale)):
+            raise TableFileError(
+                "the table times overflow in simulation time (shiftTime + "
+                "timeScale*t is not finite)", source)
 
     # -- MSL parameters ---------------------------------------------------
 
@@ -782,7 +805,12 @@ class Table1D:
         if self._single:
             self._row = y[0].copy()
             return
-        self._p = _Pieces(x, y, self.smoothness, self.extrapolation)
+        with np.errstate(over="ignore", invalid="ignore"):
+            self._p = _Pieces(x, y, self.smoothness, self.extrapolation)
+            period = float(x[-1] - x[0])
+        _check_finite(self._p, x, source)
+        if self.extrapolation == "Periodic" and not math.isfinite(period):
+            raise TableFileError("the period u_max - u_min overflows", source)
 
     @property
     def u_min(self) -> float:

@@ -135,7 +135,8 @@ def is_nearly_equal(x, y):
     x = np.asarray(x, dtype=float)
     y = np.asarray(y, dtype=float)
     cmp = np.maximum(np.maximum(np.abs(x), np.abs(y)), EPSILON) * EPSILON
-    return np.abs(y - x) < cmp
+    with np.errstate(over="ignore", invalid="ignore"):
+        return np.abs(y - x) < cmp
 
 
 #: C-syntax finite decimal number (the subset of strtod the format allows)
@@ -173,8 +174,13 @@ def _parse_number(tok: str) -> Optional[float]:
 
 
 def _short(text: str, limit: int = 60) -> str:
+    """The text for a message: stripped, shortened, invisible characters
+    escaped (a NUL or a form feed in a number would otherwise not show)."""
     text = text.strip()
-    return text if len(text) <= limit else text[:limit - 3] + "..."
+    if len(text) > limit:
+        text = text[:limit - 3] + "..."
+    return "".join(c if c.isprintable() or c == " " else
+                   repr(c)[1:-1] for c in text)
 
 
 def _read_text(path: PathLike) -> str:
