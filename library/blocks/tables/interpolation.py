@@ -68,7 +68,10 @@ Extrapolation (MSL ``Extrapolation``)
   slope at the end (``a_1 = s_0``, resp. ``y'(b_K)``).
 * ``Periodic``: the table repeats with period ``T = t_n - t_1``; at a
   period boundary the value of the first row holds (right limit), the
-  left limit is the last row.
+  left limit is the last row (for ``ConstantSegments`` the row before it:
+  the last row's value is never used).  As in MSL, the splines are built
+  with their non-periodic end conditions and then repeated, so their
+  derivative may jump at the period boundary.
 * ``NoExtrapolation``: :class:`TableRangeError` outside ``[t_1, t_n]``.
 
 A table with a single row is the constant row (no interpolation, no
@@ -451,7 +454,8 @@ class TimeTable:
                  shiftTime: Optional[float] = None, *,
                  source: Optional[str] = None):
         tab = validate_time_table(table, source)
-        self.table = tab
+        tab.flags.writeable = False
+        self.table = tab            #: the validated table (read-only copy)
         self.smoothness = _enum_name(smoothness, SMOOTHNESS, "smoothness")
         self.extrapolation = _enum_name(extrapolation, EXTRAPOLATION,
                                         "extrapolation")
@@ -715,7 +719,7 @@ class TimeTable:
         t_origin = self.shiftTime + self.timeScale * (p.origin[idx]
                                                       + n0 * self._T)
         if self.extrapolation == "NoExtrapolation" and k0 >= p.K:
-            return t_origin, coef, t
+            return float(t_origin), coef, t
         t_next = float(self._E(n, k + 1)[0])
         return float(t_origin), coef, t_next
 
@@ -784,6 +788,7 @@ class Table1D:
                     f"the first column of the table is not strictly "
                     f"increasing at row {i + 2} (u = {x[i + 1]!r} after "
                     f"{x[i]!r}); 1-D tables cannot jump", source, row=i + 2)
+        tab.flags.writeable = False
         self.table = tab
         self.smoothness = _enum_name(smoothness, SMOOTHNESS, "smoothness")
         self.extrapolation = _enum_name(extrapolation, EXTRAPOLATION,
