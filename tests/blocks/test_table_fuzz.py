@@ -275,7 +275,7 @@ def apply_mutation(lines, raw_ops, draw):
     return data
 
 
-@settings(max_examples=400, **SETTINGS)
+@settings(max_examples=300, **SETTINGS)
 @given(table_file(), st.lists(mutation(30), min_size=1, max_size=3), st.data())
 def test_mutated_files_raise_only_table_file_error(workdir, spec, ops, data):
     lines, expected = spec

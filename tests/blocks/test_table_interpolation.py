@@ -357,6 +357,9 @@ def test_periodic_linear_values():
 def test_periodic_needs_a_positive_period():
     with pytest.raises(TableFileError, match="positive period"):
         TimeTable([[1, 0], [1, 1]], extrapolation="Periodic")
+    # nearly equal times (MSL isNearlyEqual) are a jump, not a period
+    with pytest.raises(TableFileError, match="positive period"):
+        TimeTable([[0, 0], [4e-219, 1]], extrapolation="Periodic")
     # a single row is just a constant, periodic or not
     np.testing.assert_array_equal(
         TimeTable([[1, 4]], extrapolation="Periodic", startTime=-np.inf,
@@ -499,6 +502,16 @@ def test_single_row():
     assert tt.event_times(-1, 10).tolist() == [0.0]          # startTime only
     assert tt.piece(1.0)[2] == math.inf
     assert tt.t_min == tt.t_max == 0.5
+
+
+@pytest.mark.filterwarnings("error::RuntimeWarning")
+def test_huge_values_are_refused_or_evaluated_without_warnings():
+    for tab in ([[0, -1e308], [1, 1e308]], [[-1e308, 0], [1e308, 1]]):
+        with pytest.raises(TableFileError, match="overflow"):
+            TimeTable(tab, smoothness="ContinuousDerivative")
+    tt = TimeTable([[0, 0], [9e307, 1]], extrapolation="Periodic")
+    assert np.all(np.isfinite(tt.evaluate([0.0, 1e300, 9e307 + 1e300])))
+    tt.piece(1.7e308)
 
 
 def test_parameter_errors():

@@ -512,6 +512,10 @@ class TimeTable:
             self._T = float(x[-1] - x[0]) if self._periodic else 0.0
             self._Es = self.shiftTime + self.timeScale * self._p.bp
         _check_finite(self._p, x, source)
+        if self._periodic and self._p.K == 0:
+            raise TableFileError(
+                "table does not have a positive period for periodic "
+                "extrapolation: all its times are (nearly) equal", source)
         if not (np.all(np.isfinite(self._Es)) and math.isfinite(self._T)
                 and math.isfinite(self._T * self.timeScale)):
             raise TableFileError(
@@ -554,7 +558,8 @@ class TimeTable:
             wrap = k >= p.K
             n = np.where(wrap, n + 1, n)
             k = np.where(wrap, k - p.K, k)
-            return self.shiftTime + self.timeScale * (p.bp[k] + n * self._T)
+            with np.errstate(over="ignore", invalid="ignore"):
+                return self.shiftTime + self.timeScale * (p.bp[k] + n * self._T)
         Es = np.concatenate(([-np.inf], self._Es, [np.inf]))
         return Es[np.clip(k, -1, p.K + 1) + 1]
 
@@ -579,11 +584,14 @@ class TimeTable:
         non-periodic table, 0..K-1 for a periodic one.
         """
         p = self._p
-        tau = (t - self.shiftTime) / self.timeScale
+        with np.errstate(over="ignore", invalid="ignore"):
+            tau = (t - self.shiftTime) / self.timeScale
         side = "left" if left else "right"
         if self._periodic:
-            n = np.floor((tau - p.bp[0]) / self._T)
-            k = np.searchsorted(p.bp, tau - n * self._T, side=side) - 1
+            with np.errstate(over="ignore", invalid="ignore"):
+                n = np.floor((tau - p.bp[0]) / self._T)
+                tl = tau - n * self._T
+            k = np.searchsorted(p.bp, tl, side=side) - 1
             n = np.where(k < 0, n - 1, np.where(k >= p.K, n + 1, n))
             k = np.mod(k, p.K)
         else:
@@ -648,8 +656,9 @@ class TimeTable:
                 n, k = self._locate(ta, left)
                 self._range_check(ta, k, left)
                 idx = self._index(k, ta)
-                tau = (ta - self.shiftTime) / self.timeScale - n * self._T
-                v = tau - p.origin[idx]
+                with np.errstate(over="ignore", invalid="ignore"):
+                    tau = (ta - self.shiftTime) / self.timeScale - n * self._T
+                    v = tau - p.origin[idx]
                 val = _poly_eval(p.coef[idx], v[:, None], derivative)
                 if derivative:
                     val = val / self.timeScale ** derivative
@@ -713,11 +722,12 @@ class TimeTable:
         self._range_check(ta, k, left=False)
         idx = int(self._index(k, ta)[0])
         n0, k0 = float(n[0]), int(k[0])
-        scale = self.timeScale ** -np.arange(4)
-        coef = p.coef[idx] * scale
-        coef[:, 0] += self.offset
-        t_origin = self.shiftTime + self.timeScale * (p.origin[idx]
-                                                      + n0 * self._T)
+        with np.errstate(over="ignore", invalid="ignore"):
+            scale = self.timeScale ** -np.arange(4.0)
+            coef = p.coef[idx] * scale
+            coef[:, 0] += self.offset
+            t_origin = self.shiftTime + self.timeScale * (p.origin[idx]
+                                                          + n0 * self._T)
         if self.extrapolation == "NoExtrapolation" and k0 >= p.K:
             return float(t_origin), coef, t
         t_next = float(self._E(n, k + 1)[0])
