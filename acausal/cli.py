@@ -681,38 +681,49 @@ class Progress:
 
 
 @contextlib.contextmanager
-def _captured_stderr_fd():
-    """Send what C code (SUNDIALS, CasADi) writes to file descriptor 2 into a temporary file.
+def _captured_stderr():
+    """Keep back what the solver prints during a run: SUNDIALS and CasADi messages reach
+    Python's ``sys.stderr`` (CasADi routes its output there) or file descriptor 2 (C code).
 
-    Yields (terminal, chatter): ``terminal`` a text stream on the original stderr, and a
-    one-element list that receives the captured text when the block ends.
+    Yields (terminal, chatter): ``terminal`` a text stream on the original stderr (for the
+    progress bar), and a one-element list that receives the captured text when the block ends.
     """
-    sys.stderr.flush()
-    try:
-        fd = sys.stderr.fileno()
-    except (AttributeError, OSError, ValueError):
-        fd = 2
-    try:
-        saved = os.dup(fd)
-    except OSError:
-        yield sys.stderr, [""]
-        return
+    import io
+    original = sys.stderr
+    with contextlib.suppress(Exception):
+        original.flush()
     chatter = [""]
-    with tempfile.TemporaryFile(mode="w+b") as tmp:
-        os.dup2(tmp.fileno(), fd)
-        terminal = os.fdopen(os.dup(saved), "w", encoding="utf-8", errors="replace",
-                             closefd=True)
-        try:
-            yield terminal, chatter
-        finally:
-            with contextlib.suppress(Exception):
-                sys.stderr.flush()
-            terminal.flush()
-            terminal.close()
-            os.dup2(saved, fd)
+    collector = io.StringIO()
+    try:
+        on_fd2 = original.fileno() == 2
+    except (AttributeError, OSError, ValueError):
+        on_fd2 = False
+    try:
+        saved = os.dup(2)
+    except OSError:
+        saved = None
+    tmp = tempfile.TemporaryFile(mode="w+b") if saved is not None else None
+    terminal = original
+    if tmp is not None:
+        os.dup2(tmp.fileno(), 2)
+        if on_fd2:
+            terminal = os.fdopen(os.dup(saved), "w", encoding="utf-8", errors="replace")
+    sys.stderr = collector
+    try:
+        yield terminal, chatter
+    finally:
+        sys.stderr = original
+        text = collector.getvalue()
+        if tmp is not None:
+            if terminal is not original:
+                with contextlib.suppress(Exception):
+                    terminal.close()
+            os.dup2(saved, 2)
             os.close(saved)
             tmp.seek(0)
-            chatter[0] = tmp.read().decode("utf-8", errors="replace")
+            text += tmp.read().decode("utf-8", errors="replace")
+            tmp.close()
+        chatter[0] = text
 
 
 def _report_chatter(text: str, debug: bool, quiet: bool):
@@ -749,7 +760,7 @@ def cmd_simulate(args) -> int:
     interactive = (not args.quiet) and _isatty(sys.stderr)
     t_sim0 = _time.perf_counter()
     failure = None
-    with _captured_stderr_fd() as (terminal, chatter):
+    with _captured_stderr() as (terminal, chatter):
         bar = Progress(opts.start_time, opts.stop_time, stream=terminal, enabled=interactive)
         try:
             result = simulate(compiled, start_time=opts.start_time, stop_time=opts.stop_time,
@@ -776,9 +787,13 @@ def cmd_simulate(args) -> int:
     if failure is not None:
         msg = f"simulation of {compiled.name} failed: {str(failure).strip()}"
         if result is not None and len(result):
-            _write_result(result, output, args.filter)
-            msg += (f"\npartial result ({len(result)} rows, t = {result.time[0]:g} .. "
-                    f"{result.time[-1]:g}) written to {output}")
+            try:
+                _write_result(result, output, args.filter)
+            except CLIError as e:
+                msg += f"\nthe partial result could not be written: {e}"
+            else:
+                msg += (f"\npartial result ({len(result)} rows, t = {result.time[0]:g} .. "
+                        f"{result.time[-1]:g}) written to {output}")
         else:
             msg += "\nno result was computed, nothing written"
         raise CLIError(msg, code=EXIT_FAILED, cause=failure)
