@@ -428,9 +428,7 @@ def parse_param(text: str):
         except (ValueError, SyntaxError):
             v = None
         if isinstance(v, (list, tuple)) and v and _numeric_nested(v):
-            return name, [_to_float(x) for x in v] if not any(isinstance(x, (list, tuple))
-                                                               for x in v) else \
-                [[_to_float(y) for y in row] for row in v]
+            return name, _floats(v)
         raise CLIError(f"--param {text!r}: {raw!r} is not a list of numbers "
                        f"(write it like [1, 2.5, 3] or [[1, 0], [0, 1]])")
     if len(raw) >= 2 and raw[0] == raw[-1] and raw[0] in "\"'":
@@ -449,8 +447,8 @@ def _numeric_nested(v) -> bool:
     return False
 
 
-def _to_float(x):
-    return float(x)
+def _floats(v):
+    return [_floats(x) if isinstance(x, (list, tuple)) else float(x) for x in v]
 
 
 def parse_params(items) -> dict:
@@ -505,7 +503,7 @@ def _modifier_tree(component, local: str, value) -> dict:
     chain.reverse()
     names = [n for _, n, _ in chain]
 
-    def declared(depth: int, key: str) -> list[dict]:
+    def declared(depth: int) -> list[dict]:
         """Modifiers for the component at chain depth ``depth`` (its own declaration first,
         then what the enclosing declarations say about it, innermost first)."""
         found = [chain[depth][2]._modifiers]
@@ -520,11 +518,27 @@ def _modifier_tree(component, local: str, value) -> dict:
     level = {local: value}
     for depth in range(len(chain) - 1, -1, -1):
         merged = {}
-        for m in declared(depth, names[depth]):
+        for m in declared(depth):
             merged.update(m)
         merged.update(level)
         level = {names[depth]: merged}
     return level
+
+
+def _coerce_structural(name: str, current, value):
+    """A --param value for a structural parameter, in the type of its current value."""
+    if isinstance(value, list):
+        raise CLIError(f"--param {name}: a structural parameter takes one value, not a list")
+    kinds = {bool: "true or false", int: "an integer", str: "a quoted string"}
+    want = next((k for k in kinds if type(current) is k), None)
+    if want is bool and type(value) is int and value in (0, 1):
+        return bool(value)
+    if want is int and type(value) is float and value.is_integer():
+        return int(value)
+    if want is not None and type(value) is not want:
+        raise CLIError(f"--param {name}={value!r}: the structural parameter {name} is "
+                       f"{current!r} now; give {kinds[want]}")
+    return value
 
 
 def _deep_merge(a: dict, b: dict) -> dict:
@@ -551,9 +565,7 @@ def compile_with_overrides(model_cls, overrides: dict):
     for name, value in overrides.items():
         if name in structural:
             comp, local = structural[name]
-            if isinstance(value, list):
-                raise CLIError(f"--param {name}: a structural parameter takes one value, "
-                               f"not a list")
+            value = _coerce_structural(name, comp._structural[local], value)
             modifiers = _deep_merge(modifiers, _modifier_tree(comp, local, value))
         elif name in real_names:
             if isinstance(value, str):

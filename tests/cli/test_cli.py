@@ -310,7 +310,7 @@ def test_param_changes_the_result(write, run, tmp_path):
 
 def test_param_structural_and_list_values(write, run, tmp_path):
     write("decay.py", DECAY)
-    code, _, err = run("simulate", "decay.py", "-p", "a.n=3", "-p", "a.k=0.5",
+    code, _, err = run("simulate", "decay.py", "-p", "a.n=3.0", "-p", "a.k=0.5",
                        "-p", "g.inner.n=4", "-p", "m=2", "-o", "d.csv")
     assert code == 0, err
     res = Result.read(tmp_path / "d.csv")
@@ -528,7 +528,7 @@ def test_two_models_need_model_flag(write, run, tmp_path):
     "invalid_parameter_value", "unknown_solver", "negative_interval", "bad_tolerance",
     "stop_before_start", "unwritable_output", "output_folder", "unknown_output_type",
     "bad_filter", "bad_modifier", "bad_equation", "cvodes_for_dae", "structural_in_build",
-    "unknown_option"])
+    "structural_type", "unknown_option"])
 def test_bad_input_gives_one_error_and_exit_2(case, write, run, tmp_path):
     write("rc.py", RC)
     write("none.py", NO_MODEL)
@@ -578,6 +578,8 @@ def test_bad_input_gives_one_error_and_exit_2(case, write, run, tmp_path):
                            ["CVODES needs an ODE", "--solver idas"]),
         "structural_in_build": (["simulate", "decay.py", "-p", "b.n=3"],
                                 ["b.n", "created in build()"]),
+        "structural_type": (["simulate", "decay.py", "-p", "a.n=2.5"],
+                            ["a.n", "give an integer"]),
         "unknown_option": (["simulate", "rc.py", "--stoptime", "1"], ["--stoptime"]),
     }[case]
     code, out, err = run(*args)
