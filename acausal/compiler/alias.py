@@ -52,7 +52,7 @@ class AliasModel:
         return "\n".join(lines)
 
 
-def _match_alias(res: SX, is_var):
+def _match_alias(res: SX, is_var, is_param):
     """(a, b, sign) for res = a - sign*b, (a, None, value) for res = a - value, or None."""
     def term(e):
         if e.is_symbolic() and is_var(e.name()):
@@ -64,8 +64,8 @@ def _match_alias(res: SX, is_var):
     def const(e):
         if e.is_constant():
             return float(ca.evalf(e))
-        if e.is_symbolic() and not is_var(e.name()):
-            return e  # a parameter
+        if e.is_symbolic() and is_param(e.name()):
+            return e
         return None
 
     t = term(res)
@@ -99,6 +99,10 @@ def eliminate_aliases(flat: FlatModel) -> AliasModel:
     def is_var(name):
         return name in variables
 
+    def is_param(name):
+        info = table.info.get(name)
+        return info is not None and info.kind == "parameter"
+
     # union-find with signs: parent[x] = (p, s) meaning x = s * p
     parent: dict[str, tuple[str, float]] = {}
     constant: dict[str, object] = {}   # representative -> constant value (float or SX)
@@ -115,7 +119,7 @@ def eliminate_aliases(flat: FlatModel) -> AliasModel:
 
     keep = []
     for eq in flat.equations:
-        m = _match_alias(eq.residual, is_var)
+        m = _match_alias(eq.residual, is_var, is_param)
         if m is None:
             keep.append(eq)
             continue

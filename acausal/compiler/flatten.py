@@ -25,7 +25,7 @@ import networkx as nx
 
 from ..lang.component import (Assert, Component, Connector, ModelError, Record, Reinit,
                               Terminate, When)
-from ..lang.expressions import RELATION_OPS, SX, active_table
+from ..lang.expressions import SX, active_table
 from .instantiate import InstanceTree
 
 
@@ -410,6 +410,7 @@ def _flatten(tree, table, root):
     init_eqs, whens, asserts = [], [], []
     for comp in tree.components:
         origin = comp.full_name()
+        table.origin = origin
         for target, binding in comp._bindings:
             res = SX(target) - SX(binding)
             for k in range(res.numel()):
@@ -524,56 +525,25 @@ def _collect(items, origin, eqs, whens, asserts, cls):
 
 
 def _extract_conditions(flat: FlatModel, table):
-    """Replace event-generating relations by frozen condition symbols."""
-    exprs, where = [], []
-    for e in flat.equations + flat.initial_equations:
-        exprs.append(e.residual)
-        where.append(e.origin)
+    """The event conditions: relations (condition symbols) that the model still uses."""
+    exprs = [e.residual for e in flat.equations + flat.initial_equations]
     for w in flat.whens:
-        for ex in [w.condition] + [v for _, v in w.reinits] + [v for _, v in w.assignments]:
-            exprs.append(ex)
-            where.append(w.origin)
-    for a in flat.asserts:
-        exprs.append(a.condition)
-        where.append(a.origin)
-    nodes, node_origin, seen = [], [], set()
-    for ex, origin in zip(exprs, where):
-        stack = [ex]
-        while stack:
-            e = stack.pop()
-            if e.is_symbolic() or e.is_constant():
-                continue
-            h = e.element_hash()
-            if h in seen:
-                continue
-            seen.add(h)
-            if e.op() in RELATION_OPS and not table.is_no_event(e):
-                nodes.append(e)
-                node_origin.append(origin)
-            for i in range(e.n_dep()):
-                stack.append(e.dep(i))
-    if not nodes:
+        exprs += [w.condition] + [v for _, v in w.reinits] + [v for _, v in w.assignments]
+    exprs += [a.condition for a in flat.asserts]
+    if not exprs or not table.relations:
         return
-    syms = []
-    for k, node in enumerate(nodes):
-        s = table.new(f"$cond{k + 1}", "condition")
-        syms.append(s)
-    zeros = [n.dep(1) - n.dep(0) for n in nodes]
-    all_exprs = exprs + zeros
-    replaced = ca.graph_substitute(all_exprs, nodes, syms)
-    zeros_r = replaced[len(exprs):]
-    it = iter(replaced[:len(exprs)])
-    for e in flat.equations:
-        e.residual = next(it)
-    for e in flat.initial_equations:
-        e.residual = next(it)
-    for w in flat.whens:
-        w.condition = next(it)
-        w.reinits = [(s, next(it)) for s, _ in w.reinits]
-        w.assignments = [(s, next(it)) for s, _ in w.assignments]
-    for a in flat.asserts:
-        a.condition = next(it)
-    for node, s, z, origin in zip(nodes, syms, zeros_r, node_origin):
-        strict = node.op() == ca.OP_LT
-        text = f"{_short(node.dep(0))} {'<' if strict else '<='} {_short(node.dep(1))}"
-        flat.conditions.append(Condition(s, z, strict, origin, text))
+    used = {s.name() for s in ca.symvar(ca.vertcat(*exprs))}
+    # a relation may be used only inside another relation's operands
+    pending = [n for n in used if n in table.relations]
+    while pending:
+        rel = table.relations[pending.pop()]
+        for s in ca.symvar(ca.vertcat(rel.lhs, rel.rhs)):
+            if s.name() in table.relations and s.name() not in used:
+                used.add(s.name())
+                pending.append(s.name())
+    for name, rel in table.relations.items():
+        if name not in used:
+            continue
+        text = f"{_short(rel.lhs)} {'<' if rel.strict else '<='} {_short(rel.rhs)}"
+        flat.conditions.append(Condition(rel.sym, rel.rhs - rel.lhs, rel.strict, rel.origin,
+                                         text))

@@ -36,7 +36,6 @@ _INITIAL = SX.sym("initial()")
 #: Homotopy parameter: 1 in simulation, swept from 0 to 1 by a homotopy initialisation.
 HOMOTOPY_LAMBDA = SX.sym("homotopy_lambda")
 
-RELATION_OPS = (ca.OP_LT, ca.OP_LE)  # CasADi writes a > b as b < a and a >= b as b <= a
 
 
 @dataclass
@@ -55,12 +54,25 @@ class SymbolInfo:
     owner: object = None
 
 
+@dataclass
+class Relation:
+    """An event-generating relation lhs < rhs (strict) or lhs <= rhs, as a frozen symbol."""
+
+    sym: SX
+    lhs: SX
+    rhs: SX
+    strict: bool
+    literal: SX      # the relation itself, evaluated continuously (for noEvent)
+    origin: str
+
+
 class SymbolTable:
-    """All symbols of one model instance, by full name, plus the no-event relation registry."""
+    """All symbols of one model instance, by full name, and its event relations."""
 
     def __init__(self):
         self.info: dict[str, SymbolInfo] = {}
-        self._no_event: dict[int, SX] = {}
+        self.relations: dict[str, Relation] = {}
+        self.origin = ""          # component whose equations are being collected
 
     def new(self, name: str, kind: str, owner=None, base=None) -> SX:
         if name in self.info:
@@ -97,20 +109,70 @@ class SymbolTable:
             self.new(pname, "pre", owner=info.owner, base=name)
         return self.info[pname].sym
 
-    def mark_no_event(self, expr: SX):
-        for node in _relation_nodes(expr):
-            self._no_event[node.element_hash()] = node
+    def relation(self, lhs, rhs, strict: bool) -> SX:
+        """The condition symbol standing for lhs < rhs (strict) or lhs <= rhs."""
+        lhs, rhs = SX(lhs), SX(rhs)
+        if lhs.numel() != 1 or rhs.numel() != 1:
+            pairs = zip(*_broadcast(lhs, rhs))
+            out = [self.relation(a, b, strict) for a, b in pairs]
+            shape = lhs.shape if lhs.numel() > 1 else rhs.shape
+            return ca.reshape(ca.vertcat(*out), shape[0], shape[1])
+        literal = _ORIG_LT(lhs, rhs) if strict else _ORIG_LE(lhs, rhs)
+        if lhs.is_constant() and rhs.is_constant():
+            return literal
+        name = f"$cond{len(self.relations) + 1}"
+        sym = self.new(name, "condition")
+        self.relations[name] = Relation(sym, lhs, rhs, strict, literal, self.origin)
+        return sym
 
-    def is_no_event(self, node: SX) -> bool:
-        return node.element_hash() in self._no_event
+    def literal(self, expr: SX) -> SX:
+        """expr with its condition symbols replaced by the literal relations."""
+        expr = SX(expr)
+        conds = [s for s in ca.symvar(expr) if s.name() in self.relations]
+        if not conds:
+            return expr
+        lits = [self.relations[s.name()].literal for s in conds]
+        return ca.substitute(expr, ca.vertcat(*conds), ca.vertcat(*lits))
 
 
+def _broadcast(a, b):
+    if a.numel() == 1:
+        a = SX.ones(b.shape) * a
+    if b.numel() == 1:
+        b = SX.ones(a.shape) * b
+    return [a[k] for k in range(a.numel())], [b[k] for k in range(b.numel())]
+
+
+_ORIG_LT = SX.__lt__
+_ORIG_LE = SX.__le__
+_ORIG_GT = SX.__gt__
+_ORIG_GE = SX.__ge__
 _active: list[SymbolTable] = []
+
+
+def _lt(a, b):
+    return _active[-1].relation(a, b, True) if _active else _ORIG_LT(a, b)
+
+
+def _le(a, b):
+    return _active[-1].relation(a, b, False) if _active else _ORIG_LE(a, b)
+
+
+def _gt(a, b):
+    return _active[-1].relation(b, a, True) if _active else _ORIG_GT(a, b)
+
+
+def _ge(a, b):
+    return _active[-1].relation(b, a, False) if _active else _ORIG_GE(a, b)
+
+
+# While a model is built (a SymbolTable is active), SX relations become condition symbols.
+SX.__lt__, SX.__le__, SX.__gt__, SX.__ge__ = _lt, _le, _gt, _ge
 
 
 @contextlib.contextmanager
 def active_table(table: SymbolTable):
-    """Make ``table`` the one that der(), pre() and noEvent() use."""
+    """Make ``table`` the one that der(), pre(), relations and noEvent() use."""
     _active.append(table)
     try:
         yield table
@@ -123,25 +185,6 @@ def current_table() -> SymbolTable:
         raise RuntimeError("der(), pre() and noEvent() can only be used in a component's "
                            "build(), equations() or initial_equations()")
     return _active[-1]
-
-
-def _relation_nodes(expr):
-    """Relation nodes (<, <=) of an SX expression (every element), depth first."""
-    expr = SX(expr)
-    seen, out, stack = set(), [], [expr[i] for i in range(expr.numel())]
-    while stack:
-        e = stack.pop()
-        if e.is_symbolic() or e.is_constant():
-            continue
-        h = e.element_hash()
-        if h in seen:
-            continue
-        seen.add(h)
-        if e.op() in RELATION_OPS:
-            out.append(e)
-        for i in range(e.n_dep()):
-            stack.append(e.dep(i))
-    return out
 
 
 def der(expr):
@@ -190,9 +233,7 @@ def initial():
 
 def noEvent(expr):
     """Evaluate the relations in expr literally, without generating events."""
-    expr = SX(expr)
-    current_table().mark_no_event(expr)
-    return expr
+    return current_table().literal(expr)
 
 
 def smooth(order, expr):

@@ -308,7 +308,8 @@ class Simulator:
                         if k > 0:
                             record_many(chunk[:k], X[:, :k], Z[:, :k], d)
                             t, x, z = chunk[k - 1], X[:, k - 1], Z[:, k - 1]
-                        state_event = self._locate(t, x, z, p, d, chunk[k], opts)
+                        state_event = self._locate(t, x, z, p, d, chunk[k], X[:, k],
+                                                   Z[:, k], opts)
                         break
                     record_many(chunk, X, Z, d)
                     t, x, z = chunk[-1], X[:, -1], Z[:, -1]
@@ -377,22 +378,27 @@ class Simulator:
         lines.append("the result up to that time is kept")
         return "\n".join(lines)
 
-    def _locate(self, t_a, x_a, z_a, p, d, t_b, opts):
-        """Narrow a crossing bracketed by (t_a, t_b]; return the state just past it."""
+    def _locate(self, t_a, x_a, z_a, p, d, t_b, x_b, z_b, opts):
+        """Narrow a crossing bracketed by (t_a, t_b]; return the state just past it.
+
+        (t_b, x_b, z_b) is a point where the relation has changed. Each round re-integrates
+        from t_a on 16 sub-intervals; the first point that shows the change becomes the new
+        right end. The returned point always shows the change (integrations from different
+        points differ by the integration error, so a round may find none: then the previous
+        right end stands)."""
         tol = opts.event_tolerance * max(1.0, abs(t_b))
-        xb, zb = None, None
-        for _ in range(60):
+        while t_b - t_a > tol:
             pts = np.linspace(t_a, t_b, 17)[1:]
             X, Z = self.integrate(t_a, x_a, z_a, p, d, pts, opts)
             D = np.tile(d[:, None], (1, len(pts)))
             bad = self.mismatch(self.crossings(X, Z, p, D, pts), d)
-            k = int(np.argmax(bad)) if np.any(bad) else len(pts) - 1
-            t_b, xb, zb = pts[k], X[:, k], Z[:, k]
+            if not np.any(bad):
+                break
+            k = int(np.argmax(bad))
+            t_b, x_b, z_b = pts[k], X[:, k], Z[:, k]
             if k > 0:
                 t_a, x_a, z_a = pts[k - 1], X[:, k - 1], Z[:, k - 1]
-            if t_b - t_a <= tol:
-                break
-        return t_b, xb, zb
+        return t_b, x_b, z_b
 
     def _result(self, T, X, Z, D, p, status, message, events):
         n = len(T)
