@@ -408,6 +408,14 @@ class Simulator:
             Xm = np.column_stack(X) if self.nx else np.zeros((0, n))
             Zm = np.column_stack(Z) if self.nz else np.zeros((0, n))
             Dm = np.column_stack(D) if len(D[0]) else np.zeros((0, n))
+            Pm = np.tile(p[:, None], (1, n))
+            if self.nz:
+                # IDAS meets the algebraic equations to its own tolerance; a few Newton steps
+                # at each output point make constraints hold to machine precision
+                try:
+                    Zm = np.array(self.alg_solver.map(n)(Zm, Xm, Pm, Dm, np.asarray(T)[None, :]))
+                except RuntimeError:
+                    pass
             f = self.f_out.map(n)
             data = np.array(f(Xm, Zm, np.tile(p[:, None], (1, n)), Dm,
                               np.asarray(T)[None, :])).T
