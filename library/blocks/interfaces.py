@@ -265,3 +265,31 @@ __all__ = ["RealInput", "RealOutput", "BooleanInput", "BooleanOutput", "IntegerI
            "BooleanSignalSource", "partialBooleanSISO", "partialBooleanSI2SO",
            "partialBooleanThresholdComparison", "partialBooleanComparison", "IntegerSO",
            "IntegerSignalSource"]
+
+
+# --- helpers shared by the library's blocks ------------------------------------------------
+def set_default_start(component, local: str, value):
+    """Give the variable `local` of `component` the start value `value` (a number or a
+    parameter expression) unless the user set one with a modifier; MSL's ``y(start=y_start)``.
+    """
+    full = component.full_name(local)
+    for v in component._variables:
+        if v.name == full:
+            if v.attrs.get("start") is None:
+                v.attrs["start"] = value
+            return
+    raise KeyError(f"{component.full_name()} has no variable {local}")
+
+
+def sub_modifiers(component, name: str, **defaults) -> dict:
+    """Keyword arguments for a sub-component built in ``build()``: `defaults` updated with a
+    nested modifier the user gave the parent (``LimPID(limiter={"u": {"start": 0}})``)."""
+    extra = component._modifiers.pop(name, None)
+    if extra is None:
+        return defaults
+    if not isinstance(extra, dict):
+        raise ParameterError(component, name, "a modifier of a sub-component must be a dict "
+                                              "of its parameters and variables", None)
+    out = dict(defaults)
+    out.update(extra)
+    return out
