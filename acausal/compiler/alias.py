@@ -117,6 +117,7 @@ def eliminate_aliases(flat: FlatModel) -> AliasModel:
             x = p
         return x, s
 
+    top_inputs = set(flat.inputs)
     keep = []
     for eq in flat.equations:
         m = _match_alias(eq.residual, is_var, is_param)
@@ -183,7 +184,7 @@ def eliminate_aliases(flat: FlatModel) -> AliasModel:
                 subst_to.append(SX(val))
                 new_vars.pop(x, None)
             continue
-        best = min(members, key=lambda m: _rank(variables[m[0]], m[0]))
+        best = min(members, key=lambda m: _rank(variables[m[0]], m[0], top_inputs))
         rep, srep = best
         merged = _merge_attributes([(variables[x], s / srep) for x, s in members], rep)
         new_vars[rep] = merged
@@ -249,8 +250,8 @@ def _resolve_target(sym, aliases, table):
     return table.info[a.target].sym
 
 
-def _rank(v: FlatVariable, name: str):
-    return (0 if v.causality == "input" else 1,
+def _rank(v: FlatVariable, name: str, top_inputs=()):
+    return (0 if name in top_inputs else 1,
             -_SELECT_RANK.get(v.state_select, 2),
             0 if v.fixed and v.start is not None else 1,
             0 if v.start is not None else 1,

@@ -177,7 +177,8 @@ def emit(reduced, system: SortedSystem) -> EmittedSystem:
 
     composed = compose_blocks(system)
     value = composed.value
-    xdot = [value[s.name()] for s in reduced.state_derivatives]
+    # the derivative of a state is an unknown, or itself a state (x, der(x) both states)
+    xdot = [value.get(s.name(), s) for s in reduced.state_derivatives]
 
     # discrete equations: explicit, in dependency order
     d_index = {n: k for k, n in enumerate(d_names)}

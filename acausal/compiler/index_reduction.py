@@ -213,7 +213,13 @@ def reduce_index(am: AliasModel, start_values: dict[str, float] | None = None) -
                              "than differentiated equations (" +
                              ", ".join(origin[l].text for l in G[:5]) + ")")
         J = _jacobian_at(table, [residuals[l] for l in G], [var_syms[j] for j in Z], point)
-        pref = [_DUMMY_PREFERENCE.get(flatvars[var_base[j]].state_select, 2) for j in Z]
+        # state_select first; within a class, a derivative of a derivative is made a dummy
+        # before the derivative of a declared variable (so states keep their own names)
+        lower_of = {a: k for k, a in enumerate(A) if a is not None}
+        pref = [2 * _DUMMY_PREFERENCE.get(flatvars[var_base[j]].state_select, 2) +
+                (0 if table.info[var_syms[lower_of[j]].name()].kind == "der" else 1)
+                if j in lower_of else 2 * _DUMMY_PREFERENCE.get(
+                    flatvars[var_base[j]].state_select, 2) + 1 for j in Z]
         chosen = _select_columns(J, pref, len(G))
         if chosen is None:
             raise ModelError("the constraint equations " + "; ".join(

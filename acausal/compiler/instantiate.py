@@ -60,8 +60,10 @@ def instantiate(model, overrides: dict | None = None) -> InstanceTree:
         if not issubclass(model, Model):
             raise ModelError(f"{model.__name__} is not a Model subclass")
         model = model()
-    model.instantiate()
+    model.instantiate(overrides)
     table = model._table
+    overrides = {k: v for k, v in (overrides or {}).items()
+                 if k not in table.consumed_overrides}
     components = list(model.walk())
     params = {p.name: p for c in components for p in c._parameters}
     values, bindings = {}, {}
@@ -81,7 +83,7 @@ def instantiate(model, overrides: dict | None = None) -> InstanceTree:
                                  f"expected {len(p.elements)}")
             for (name, _, _), v in zip(p.elements, flat):
                 values[name] = float(v)
-    _apply_overrides(params, values, bindings, overrides or {})
+    _apply_overrides(params, values, bindings, overrides)
     _evaluate_bindings(values, bindings, table)
     tree = InstanceTree(model, table, components, params, values, bindings, free)
     check_parameters(tree, values)
@@ -105,7 +107,7 @@ def _apply_overrides(params, values, bindings, overrides):
             values[name] = float(val)
             bindings.pop(name, None)
         else:
-            hint = difflib.get_close_matches(name, sorted(list(params) + list(elements)), n=4)
+            hint = difflib.get_close_matches(name, sorted(set(params) | elements), n=4)
             raise ModelError(f"unknown parameter '{name}'" +
                              (f"; did you mean {', '.join(hint)}?" if hint else
                               "; `acausal check MODEL.py --dump instantiate` lists them"))

@@ -102,10 +102,9 @@ class StructureReport:
 def check_structure(am: AliasModel) -> StructureReport:
     """Raise StructuralError when the continuous part is not balanced and regular."""
     table = am.flat.table
+    inputs = set(am.flat.inputs)
     cont = [v for v in am.variables.values()
-            if v.variability == "continuous" and v.causality != "input"]
-    if not all(v.name not in am.flat.inputs for v in cont):
-        cont = [v for v in cont if v.name not in am.flat.inputs]
+            if v.variability == "continuous" and v.name not in inputs]
     index = {v.name: k for k, v in enumerate(cont)}
     syms, owner = [], []
     for v in cont:

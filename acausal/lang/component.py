@@ -41,6 +41,8 @@ class ParameterError(ModelError):
 
 def _fmt_value(v):
     a = np.asarray(v, dtype=float)
+    if a.size == 1:
+        return f"{float(a.ravel()[0]):g}"
     return f"{float(a):g}" if a.ndim == 0 else "[" + ", ".join(f"{x:g}" for x in a.ravel()) + "]"
 
 
@@ -278,7 +280,7 @@ class Component:
             names = sorted(seen) + [n for n in vars(self) if not n.startswith("_")]
             bad = []
             for k in mods:
-                hint = difflib.get_close_matches(k, names, n=3)
+                hint = difflib.get_close_matches(k, sorted(set(names)), n=3)
                 bad.append(f"'{k}'" + (f" (did you mean {', '.join(hint)}?)" if hint else ""))
             raise ModelError(f"{type(self).__name__} '{self.full_name()}' has no parameter or "
                              f"variable {', '.join(bad)}; its parameters are: "
@@ -305,6 +307,12 @@ class Component:
 
     def _declare_parameter(self, attr, decl: Parameter, modifier):
         value = decl.default if modifier is None else modifier
+        overrides = getattr(self._table, "overrides", None)
+        if overrides and self.full_name(attr) in overrides:
+            value = overrides[self.full_name(attr)]
+            self._table.consumed_overrides.add(self.full_name(attr))
+            if decl.structural and isinstance(decl.default, bool) and isinstance(value, str):
+                value = value.lower() in ("true", "1", "yes")
         if decl.structural:
             if decl.choices is not None and value not in decl.choices:
                 raise ParameterError(self, attr, f"must be one of {', '.join(map(repr, decl.choices))}",
@@ -397,11 +405,16 @@ class Model(Component):
 
     experiment = Experiment()
 
-    def instantiate(self):
-        """Build the instance tree (names, symbols, sub-components) once."""
+    def instantiate(self, overrides: dict | None = None):
+        """Build the instance tree (names, symbols, sub-components) once.
+
+        overrides: {full parameter name: value}, applied while components are declared (so
+        structural parameters can be changed too)."""
         if self._attached:
             return self
         table = SymbolTable()
+        table.overrides = dict(overrides or {})
+        table.consumed_overrides = set()
         with active_table(table):
             self._attach(None, "", table)
         return self
