@@ -308,10 +308,10 @@ class Component:
     def _declare_parameter(self, attr, decl: Parameter, modifier):
         value = decl.default if modifier is None else modifier
         overrides = getattr(self._table, "overrides", None)
-        if overrides and self.full_name(attr) in overrides:
+        if overrides and decl.structural and self.full_name(attr) in overrides:
             value = overrides[self.full_name(attr)]
             self._table.consumed_overrides.add(self.full_name(attr))
-            if decl.structural and isinstance(decl.default, bool) and isinstance(value, str):
+            if isinstance(decl.default, bool) and isinstance(value, str):
                 value = value.lower() in ("true", "1", "yes")
         if decl.structural:
             if decl.choices is not None and value not in decl.choices:
@@ -408,8 +408,8 @@ class Model(Component):
     def instantiate(self, overrides: dict | None = None):
         """Build the instance tree (names, symbols, sub-components) once.
 
-        overrides: {full parameter name: value}, applied while components are declared (so
-        structural parameters can be changed too)."""
+        overrides: {full parameter name: value}; structural ones are applied while components
+        are declared (Real ones are applied by the compiler's instantiate stage)."""
         if self._attached:
             return self
         table = SymbolTable()

@@ -226,10 +226,9 @@ class Simulator:
                 if j is not None:
                     new[k] = out[j]
             d = new
-            forced = None
             if not changed and not reinit:
                 break
-            at_init = False if not at_init else at_init
+
         else:
             raise SimulationError(f"the event iteration at t = {t:.10g} did not converge after "
                                   f"{MAX_EVENT_ITERATIONS} iterations (conditions keep "

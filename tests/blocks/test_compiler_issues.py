@@ -22,10 +22,6 @@ class StepIntoGain(Model):
         connect(self.step.y, self.gain.u)
 
 
-@pytest.mark.xfail(reason="check_structure excludes every causality='input' variable from the "
-                          "unknowns, but alias elimination prefers inputs as representatives "
-                          "of connection sets: 'the equation step.y = ... contains no unknown'",
-                   strict=True)
 def test_output_connected_to_input_of_another_block():
     res = simulate(StepIntoGain)
     assert res["gain.y"][-1] == pytest.approx(6.0)
@@ -45,11 +41,6 @@ class CoincidingTimeEvents(Model):
                 self.y2 == if_else(time < self.a * self.b, 1, 0)]
 
 
-@pytest.mark.xfail(reason="after a time event the event iteration re-evaluates the relations "
-                          "literally; a relation whose own switching time is a rounding error "
-                          "later (0.1*3 = 0.30000000000000004) flips back, and its next time "
-                          "event is then 'behind' the current time and skipped: y2 stays 1 "
-                          "for ever", strict=True)
 def test_time_events_that_coincide_up_to_rounding():
     res = simulate(CoincidingTimeEvents)
     assert res["y1"][-1] == 0.0
