@@ -1,11 +1,13 @@
 """Minimal reproducers of compiler/solver problems found while building library/blocks.
 
-Each test is marked xfail(strict=True): it fails today and will report XPASS (and so fail
-the suite) once the problem is fixed, as a reminder to remove the marker.
+An open problem is marked xfail(strict=True): it fails today and will report XPASS (and so
+fail the suite) once the problem is fixed, as a reminder to remove the marker. Fixed problems
+stay here as regression tests.
 """
 import pytest
 
-from acausal import Experiment, Model, Parameter, Variable, connect, if_else, time
+from acausal import (Experiment, Integer, Model, Parameter, Variable, connect, if_else, pre,
+                     time, when)
 from acausal.library.blocks import math, sources
 from acausal.simulate import simulate
 
@@ -45,3 +47,26 @@ def test_time_events_that_coincide_up_to_rounding():
     res = simulate(CoincidingTimeEvents)
     assert res["y1"][-1] == 0.0
     assert res["y2"][-1] == 0.0
+
+
+class PeriodCounter(Model):
+    """A when-clause whose time-event relation depends on the value it updates
+    (the period counter of Pulse/SawTooth/Trapezoid/BooleanPulse)."""
+
+    experiment = Experiment(stop_time=0.9, interval=0.1)
+    n = Integer(0)
+
+    def equations(self):
+        return [when(time >= 0.25 * (pre(self.n) + 1), self.n == pre(self.n) + 1)]
+
+
+@pytest.mark.xfail(reason="since 4234524 a time-event condition stays forced through the whole "
+                          "event iteration: after n := pre(n) + 1 the relation time >= "
+                          "0.25*(pre(n) + 1) is false again, but stays frozen true, so the "
+                          "when-clause never sees a rising edge again (n stops at 1). Keep a "
+                          "relation forced only while its crossing function is still zero "
+                          "within the rounding tolerance", strict=True)
+def test_when_clause_counting_periods_with_time_events():
+    res = simulate(PeriodCounter)
+    assert [round(t, 12) for t, _ in res.events] == [0.25, 0.5, 0.75]
+    assert res["n"][-1] == 3
