@@ -29,7 +29,7 @@ from ..lang.expressions import HOMOTOPY_LAMBDA, _INITIAL, time as TIME
 from ..result import Result
 from .initialize import Initializer
 
-CHUNK = 1000            # output points per integrator call
+CHUNK = 100000          # output points per integrator call (a restart costs accuracy and time)
 MAX_EVENT_ITERATIONS = 50
 
 
@@ -259,15 +259,19 @@ class Simulator:
         if len(grid) == 0 or grid[-1] < tf - 1e-12 * max(1, abs(tf)):
             grid = np.append(grid, tf)
         grid[-1] = min(grid[-1], tf)
-        rows_t, rows_x, rows_z, rows_d = [], [], [], []
+        rows_t, rows_x, rows_z, rows_d = [], [], [], []   # blocks of columns
         events = []
 
-        def record(t, x, z, d):
-            rows_t.append(t), rows_x.append(x), rows_z.append(z), rows_d.append(d)
-
         def record_many(T, X, Z, d):
-            for k in range(len(T)):
-                record(T[k], X[:, k], Z[:, k], d)
+            rows_t.append(np.asarray(T, dtype=float))
+            rows_x.append(X), rows_z.append(Z)
+            rows_d.append(np.tile(d[:, None], (1, len(T))))
+
+        def record(t, x, z, d):
+            record_many([t], x[:, None], z[:, None], d)
+
+        def last_time():
+            return rows_t[-1][-1] if rows_t else None
 
         status, message = "ok", ""
         t = t0
@@ -328,7 +332,7 @@ class Simulator:
                 else:
                     continue
                 # the left limit is already recorded at t (last integration point)
-                if not rows_t or rows_t[-1] != t:
+                if last_time() != t:
                     record(t, x, z, d.copy())
                 x, z, d, term = self.event_iteration(t, x, z, p, d, forced)
                 events.append((t, kind))
@@ -400,13 +404,14 @@ class Simulator:
         return t_b, x_b, z_b
 
     def _result(self, T, X, Z, D, p, status, message, events):
+        T = np.concatenate(T) if T else np.zeros(0)
         n = len(T)
         if n == 0:
             data = np.zeros((0, len(self.out_names)))
         else:
-            Xm = np.column_stack(X) if self.nx else np.zeros((0, n))
-            Zm = np.column_stack(Z) if self.nz else np.zeros((0, n))
-            Dm = np.column_stack(D) if len(D[0]) else np.zeros((0, n))
+            Xm = np.hstack(X)
+            Zm = np.hstack(Z)
+            Dm = np.hstack(D)
             Pm = np.tile(p[:, None], (1, n))
             if self.nz:
                 # IDAS meets the algebraic equations to its own tolerance; a few Newton steps
