@@ -71,9 +71,15 @@ class SortedSystem:
 
 
 def solve_for(residual: SX, var: SX):
-    """Explicit solution of residual(var) = 0 if var enters linearly, else None."""
+    """Explicit solution of residual(var) = 0 if var enters linearly, else None.
+
+    A coefficient that depends on an event condition ($cond...) may vanish in another mode
+    (``tau = if locked then sa else tau_slide``): such an equation is not solved for that
+    variable; the variable is left to the algebraic loop it belongs to."""
     J = ca.jacobian(residual, var)
     if J.is_zero() or ca.depends_on(J, var):
+        return None
+    if not J.is_constant() and any(s.name().startswith("$cond") for s in ca.symvar(J)):
         return None
     if J.is_constant() and float(ca.evalf(J)) == 0.0:
         return None
