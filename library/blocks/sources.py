@@ -333,6 +333,14 @@ def _ptp_times(deltaq, qd_max, qdd_max):
     return sd_max, sdd_max, Ta1, Ta2, Tv, Te, noWphase
 
 
+def _ptp_phases(Ta1, Ta2, Tv, noWphase):
+    """End of the acceleration phase T1 and start of the deceleration phase T2 (after the
+    start time). Without a constant-speed phase T1 = T2 = Ta1, so one chain of four time
+    relations (start, T1, T2, Te) describes both cases and only real switching instants
+    become time events."""
+    return if_else(noWphase, Ta1, Ta2), if_else(noWphase, Ta1, Tv)
+
+
 class KinematicPTP(MO):
     """Time-optimal point-to-point motion: outputs the accelerations y[nout] = deltaq*sdd of
     a move over deltaq within the velocity limits qd_max and acceleration limits qdd_max
@@ -360,11 +368,10 @@ class KinematicPTP(MO):
     def equations(self):
         dq, qd, qdd = self._p
         sd_max, sdd_max, Ta1, Ta2, Tv, Te, noW = _ptp_times(dq, qd, qdd)
+        T1, T2 = _ptp_phases(Ta1, Ta2, Tv, noW)
         t0 = self.startTime
-        with_w = if_else(time < Ta2 + t0, sdd_max, if_else(
-            time < Tv + t0, 0, if_else(time < Te + t0, -sdd_max, 0)))
-        no_w = if_else(time < Ta1 + t0, sdd_max, if_else(time < Te + t0, -sdd_max, 0))
-        sdd = if_else(time < t0, 0, if_else(noW, no_w, with_w))
+        sdd = if_else(time < t0, 0, if_else(time < t0 + T1, sdd_max, if_else(
+            time < t0 + T2, 0, if_else(time < t0 + Te, -sdd_max, 0))))
         return [self.y == dq * sdd]
 
 
@@ -409,27 +416,29 @@ class KinematicPTP2(Block):
         # a motion of (almost) zero length: every quantity is 0, as in MSL
         dq_safe = if_else(still, ca.DM.ones(dq.shape), dq)
         sd_max, sdd_max, Ta1, Ta2, Tv, Te, noW = _ptp_times(dq_safe, qd_max, qdd_max)
+        T1, T2 = _ptp_phases(Ta1, Ta2, Tv, noW)
         t0 = self.startTime
-        Ta1s, Ta2s, Tvs, Tes = Ta1 + t0, Ta2 + t0, Tv + t0, Te + t0
+        Tes = Te + t0
         sd_max2 = sdd_max * Ta1
         s1 = sdd_max * if_else(noW, Ta1 * Ta1, Ta2 * Ta2) / 2
         s2 = s1 + if_else(noW, sd_max2 * (Te - Ta1) - (sdd_max / 2) * (Te - Ta1) ** 2,
                           sd_max * (Tv - Ta2))
         s3 = s2 + sd_max * (Te - Tv) - (sdd_max / 2) * (Te - Tv) * (Te - Tv)
-        ta, t1, tv = time - t0, time - Ta1s, time - Tvs
-        acc = (sdd_max / 2 * ta * ta, sdd_max * ta, sdd_max)
+        # position and speed at the start of the deceleration, and the end position
+        s_T2 = if_else(noW, s1, s2)
+        v_T2 = if_else(noW, sd_max2, sd_max)
+        s_end = if_else(noW, s2, s3)
+        ta, tc, td = time - t0, time - (t0 + T1), time - (t0 + T2)
+        accel = (sdd_max / 2 * ta * ta, sdd_max * ta, sdd_max)
+        cruise = (s1 + sd_max * tc, sd_max, 0)
+        decel = (s_T2 + v_T2 * td - (sdd_max / 2) * td * td, v_T2 - sdd_max * td, -sdd_max)
 
         def pick(c, a, b):
             return tuple(if_else(c, x, y) for x, y in zip(a, b))
 
-        no_w = pick(time < Ta1s, acc, pick(
-            time < Tes, (s1 + sd_max2 * t1 - (sdd_max / 2) * t1 * t1, sd_max2 - sdd_max * t1,
-                         -sdd_max), (s2, 0, 0)))
-        with_w = pick(time < Ta2s, acc, pick(
-            time < Tvs, (s1 + sd_max * (time - Ta2s), sd_max, 0), pick(
-                time < Tes, (s2 + sd_max * tv - (sdd_max / 2) * tv * tv, sd_max - sdd_max * tv,
-                             -sdd_max), (s3, 0, 0))))
-        s, sd, sdd = pick(logical_or(still, time < t0), (0, 0, 0), pick(noW, no_w, with_w))
+        profile = pick(time < t0 + T1, accel, pick(time < t0 + T2, cruise, pick(
+            time < Tes, decel, (s_end, 0, 0))))
+        s, sd, sdd = pick(logical_or(still, time < t0), (0, 0, 0), profile)
         end = if_else(still, 0, Tes)
         motion_ref = time < self.endTime
         moving = [if_else(noEvent(ca.fabs(qb[i] - qe[i]) > eps), motion_ref, 0)
