@@ -247,7 +247,6 @@ def run(tmp_path, monkeypatch, capsys):
 
 def run_subprocess(cwd, *args, module="acausal.cli", timeout=240):
     env = dict(os.environ)
-    env["PYTHONPATH"] = str(REPO) + os.pathsep + env.get("PYTHONPATH", "")
     env.pop("DISPLAY", None)
     env.pop("WAYLAND_DISPLAY", None)
     env["MPLBACKEND"] = "Agg"
