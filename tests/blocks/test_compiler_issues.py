@@ -6,8 +6,8 @@ stay here as regression tests.
 """
 import pytest
 
-from acausal import (Experiment, Integer, Model, Parameter, Variable, connect, if_else, pre,
-                     time, when)
+from acausal import (Experiment, Integer, Model, Parameter, Variable, connect, der, if_else,
+                     pre, time, when)
 from acausal.library.blocks import math, sources
 from acausal.simulate import simulate
 
@@ -70,3 +70,26 @@ def test_when_clause_counting_periods_with_time_events():
     res = simulate(PeriodCounter)
     assert [round(t, 12) for t, _ in res.events] == [0.25, 0.5, 0.75]
     assert res["n"][-1] == 3
+
+
+class StartFromParameter(Model):
+    """A state without initial equation whose start value is a parameter (MSL's
+    FirstOrder(initType=NoInit, y_start=2): y(start=y_start))."""
+
+    experiment = Experiment(stop_time=0.1, interval=0.1)
+    x0 = Parameter(2.0)
+
+    def build(self):
+        self.x = Variable(start=self.x0)
+
+    def equations(self):
+        return [der(self.x) == -self.x]
+
+
+@pytest.mark.xfail(reason="initial_system uses only the numeric start value (FlatVariable.start) "
+                          "for 'x = start' of states without an initial condition, and for the "
+                          "Newton guesses; a start given as a parameter expression "
+                          "(start_expr) is ignored and 0 is used", strict=True)
+def test_start_value_given_by_a_parameter():
+    res = simulate(StartFromParameter)
+    assert res["x"][0] == pytest.approx(2.0)
