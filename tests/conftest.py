@@ -16,18 +16,21 @@ import pytest
 REPO = Path(__file__).resolve().parents[1]
 
 
+def _candidates() -> list[Path]:
+    env = os.environ.get("ACAUSAL_SHARED")
+    return [Path(env)] if env else [Path("/work/shared"), REPO.parent / "shared"]
+
+
 def shared_root() -> Path | None:
     """The shared folder, or None when none of the candidate places has one."""
-    env = os.environ.get("ACAUSAL_SHARED")
-    candidates = [Path(env)] if env else [Path("/work/shared"), REPO.parent / "shared"]
-    return next((c for c in candidates if c.is_dir()), None)
+    return next((c for c in _candidates() if c.is_dir()), None)
 
 
 def _missing(what: str):
-    message = (f"{what} not found (looked in $ACAUSAL_SHARED, /work/shared and "
-               f"{REPO.parent / 'shared'})")
+    searched = ", ".join(dict.fromkeys(str(c) for c in _candidates()))
+    message = f"{what} not found (searched {searched}; set ACAUSAL_SHARED to the shared folder)"
     if os.environ.get("ACAUSAL_REQUIRE_REFERENCES") == "1":
-        pytest.fail(message + " and ACAUSAL_REQUIRE_REFERENCES=1")
+        pytest.fail(message + " and ACAUSAL_REQUIRE_REFERENCES=1 requires it")
     pytest.skip(message)
 
 
