@@ -1,0 +1,119 @@
+"""Higher-index models: Pantelides + dummy derivatives against independent references."""
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+
+from acausal.compiler.pipeline import compile_model
+from acausal.simulate import simulate
+
+from .models import (CL_C1, CL_C2, PEND_G, PEND_L, PEND_M, PEND_TH0, RC_R, RC_V,
+                     CapacitorLoop, CartesianPendulum, MinimalPendulum, rc_reference)
+
+
+@pytest.fixture(scope="module")
+def pendulum():
+    compiled = compile_model(CartesianPendulum)
+    return compiled, simulate(compiled)
+
+
+@pytest.fixture(scope="module")
+def minimal():
+    return simulate(MinimalPendulum)
+
+
+def test_pendulum_state_selection_and_dummy_derivatives(pendulum):
+    compiled, _ = pendulum
+    red = compiled.reduced
+    states = [s.name() for s in red.states]
+    # index 3: two of the four differential variables remain states; x and vx have fixed
+    # start values and |x| < |y| at the start, so the constraint is solved for y
+    assert sorted(states) == ["vx", "x"], states
+    assert sorted(compiled.emitted.x_names) == ["vx", "x"]
+    # the constraint was differentiated twice, the kinematic equations once
+    texts = [t for t, _ in red.differentiated]
+    assert max(k for _, k in red.differentiated) == 2
+    assert sum("sq(x)" in t for t in texts) == 2, texts
+    # dummy derivatives of the variables that are no longer states
+    for d in ("der(y)", "der(vy)"):
+        assert d in red.dummies, red.dummies
+    for d in red.dummies:
+        assert d not in {s.name() for s in red.state_derivatives}
+    # the square index-1 system
+    assert len(red.equations) == len(red.unknowns)
+    assert "dummy derivatives" in compiled.report()
+
+
+def test_pendulum_consistent_initialisation(pendulum):
+    _, res = pendulum
+    x0, y0 = PEND_L * np.sin(PEND_TH0), -PEND_L * np.cos(PEND_TH0)
+    assert res["x"][0] == pytest.approx(x0, abs=1e-14)
+    assert res["y"][0] == pytest.approx(y0, abs=1e-12)
+    assert res["vx"][0] == 0.0
+    assert res["vy"][0] == pytest.approx(0.0, abs=1e-12)
+    # at rest: lambda L = m g cos(theta)
+    assert res["lam"][0] == pytest.approx(PEND_M * PEND_G * np.cos(PEND_TH0) / PEND_L,
+                                          rel=1e-10)
+
+
+def test_pendulum_keeps_the_length_constraint_without_drift(pendulum):
+    _, res = pendulum
+    assert res.status == "ok" and res.time[-1] == 10.0
+    g = res["x"] ** 2 + res["y"] ** 2 - PEND_L ** 2
+    assert np.max(np.abs(g)) < 1e-9, np.max(np.abs(g))
+    # the velocity constraint (first derivative) holds as well
+    gv = res["x"] * res["vx"] + res["y"] * res["vy"]
+    assert np.max(np.abs(gv)) < 1e-9, np.max(np.abs(gv))
+
+
+def test_pendulum_angle_matches_minimal_coordinates(pendulum, minimal):
+    _, res = pendulum
+    np.testing.assert_array_equal(res.time, minimal.time)
+    theta = np.arctan2(res["x"], -res["y"])
+    err = np.max(np.abs(theta - minimal["theta"]))
+    assert err < 1e-6, err
+    # lambda: the rod force over L, m (L omega^2 + g cos theta) / L
+    lam_ref = PEND_M * (PEND_L * minimal["omega"] ** 2 + PEND_G * np.cos(minimal["theta"])) \
+        / PEND_L
+    assert np.max(np.abs(res["lam"] - lam_ref)) / np.max(np.abs(lam_ref)) < 1e-5
+
+
+def test_minimal_pendulum_against_scipy(minimal):
+    """The reference itself, cross-checked against an independent integrator."""
+    sol = solve_ivp(lambda t, s: [s[1], -PEND_G / PEND_L * np.sin(s[0])], (0, 10),
+                    [PEND_TH0, 0.0], method="DOP853", rtol=1e-12, atol=1e-12,
+                    dense_output=True)
+    assert np.max(np.abs(minimal["theta"] - sol.sol(minimal.time)[0])) < 1e-7
+
+
+@pytest.fixture(scope="module")
+def cap_loop():
+    compiled = compile_model(CapacitorLoop)
+    return compiled, simulate(compiled)
+
+
+def test_capacitor_loop_structure(cap_loop):
+    compiled, _ = cap_loop
+    red = compiled.reduced
+    # two capacitor voltages, one degree of freedom
+    assert len(red.states) == 1
+    assert red.states[0].name() in ("c1.v", "c2.v", "r.n.v")
+    assert red.differentiated, "the loop constraint must be differentiated"
+    assert red.dummies, "one capacitor's derivative must become a dummy"
+    assert any(d in red.dummies for d in ("der(c1.v)", "der(c2.v)"))
+
+
+def test_capacitor_loop_matches_rc_with_summed_capacitance(cap_loop):
+    _, res = cap_loop
+    assert res.status == "ok"
+    t = res.time
+    ref = rc_reference(t, C=CL_C1 + CL_C2)
+    for name in ("c1.v", "c2.v"):
+        err = np.max(np.abs(res[name] - ref)) / RC_V
+        assert err < 1e-5, (name, err)
+    # the source current splits in proportion to the capacitances
+    i = RC_V / RC_R * np.exp(-t / (RC_R * (CL_C1 + CL_C2)))
+    assert np.max(np.abs(res["r.i"] - i)) < 1e-5 * RC_V / RC_R
+    assert np.max(np.abs(res["c1.i"] - i * CL_C1 / (CL_C1 + CL_C2))) < 1e-5 * RC_V / RC_R
+    np.testing.assert_allclose(res["c1.i"] + res["c2.i"], res["r.i"], rtol=0, atol=1e-12)
+    # the start value c1.v = 0 holds for both capacitors
+    assert res["c1.v"][0] == 0.0 and abs(res["c2.v"][0]) < 1e-14
