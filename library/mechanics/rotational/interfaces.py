@@ -173,7 +173,8 @@ class PartialFriction(Component):
       pre(mode) == Backward or startBackward);
     - a_relfric = 0 if locked, sa if free, sa -/+ tau0_max when starting forward/backward,
       otherwise sa - tau0_max if pre(mode) == Forward else sa + tau0_max
-      (sa is in N.m when sliding, an acceleration [rad/s2] when stuck);
+      (sa is the friction torque [N.m] while locked, the acceleration [rad/s2] plus or minus
+      tau0_max while sliding);
     - mode = Free if free, else Forward if (pre(mode) in (Forward, Free) or startForward) and
       w_relfric > 0, else Backward if (pre(mode) in (Backward, Free) or startBackward) and
       w_relfric < 0, else Stuck.
