@@ -93,3 +93,26 @@ class StartFromParameter(Model):
 def test_start_value_given_by_a_parameter():
     res = simulate(StartFromParameter)
     assert res["x"][0] == pytest.approx(2.0)
+
+
+class PIControlLoop(Model):
+    """Step -> LimPID(PI) -> FirstOrder (NoInit) -> back to the measurement."""
+
+    experiment = Experiment(stop_time=0.1, interval=0.01)
+
+    def build(self):
+        from acausal.library.blocks import continuous
+        self.sp = sources.Step(height=1, startTime=0.5)
+        self.pid = continuous.LimPID(controllerType="PI", k=5, Ti=0.5, yMax=1.2)
+        self.plant = continuous.FirstOrder(T=1)
+        connect(self.sp.y, self.pid.u_s)
+        connect(self.plant.y, self.pid.u_m)
+        connect(self.pid.y, self.plant.u)
+
+
+# Found with an arbitrary maximum matching in initial_system (the state plant.y was matched to
+# an algebraic equation, so no 'x = start' was added: 14 equations for 15 unknowns); the lead
+# engineer's matching that prefers non-state unknowns fixes it.
+def test_state_without_initial_condition_in_a_control_loop():
+    res = simulate(PIControlLoop)
+    assert res["plant.y"][0] == 0.0
