@@ -2,6 +2,8 @@
 
 Vector connectors are declared with their sizes (structural Integer parameters); connect a
 vector element as ``self.mux.u1[0]`` (Python index 0 is Modelica's ``u1[1]``).
+MSL sizes Multiplex/DeMultiplex by connectorSizing (default n = 0, set by the tool when
+connections are drawn); here n is given explicitly and defaults to 1.
 """
 from __future__ import annotations
 
