@@ -1,38 +1,12 @@
-"""Shared test fixtures.
-
-The shared folder (MSL reference results, the independent comparison tool) is not part of the
-repository. It is found at $ACAUSAL_SHARED, else /work/shared, else ../shared next to the
-repository root. Tests that need it are skipped when it is absent, unless
-ACAUSAL_REQUIRE_REFERENCES=1, which turns the skip into a failure (for CI runs that must
-check the references).
-"""
+"""Shared test fixtures: the MSL reference folders and the independent comparison tool
+(located by tests/shared_data.py, which says where and what happens when they are absent)."""
 from __future__ import annotations
 
-import os
 from pathlib import Path
 
 import pytest
 
-REPO = Path(__file__).resolve().parents[1]
-
-
-def _candidates() -> list[Path]:
-    env = os.environ.get("ACAUSAL_SHARED")
-    return [Path(env)] if env else [Path("/work/shared"), REPO.parent / "shared"]
-
-
-def shared_root() -> Path | None:
-    """The shared folder, or None when none of the candidate places has one."""
-    return next((c for c in _candidates() if c.is_dir()), None)
-
-
-def _missing(what: str):
-    searched = ", ".join(dict.fromkeys(str(c) for c in _candidates()))
-    message = f"{what} not found (searched {searched}; set ACAUSAL_SHARED to the shared folder)"
-    if os.environ.get("ACAUSAL_REQUIRE_REFERENCES") == "1":
-        pytest.fail(message + " and ACAUSAL_REQUIRE_REFERENCES=1 requires it")
-    pytest.skip(message)
-
+from shared_data import missing as _missing, shared_root
 
 @pytest.fixture
 def msl_reference():

@@ -239,7 +239,6 @@ def _value_of(name, known, am, table):
 def _sort_discrete(reduced, d_index, value):
     """Order the discrete equations (each explicit in one discrete variable)."""
     from ..lang.component import ModelError
-    from .sort_tear import solve_for
     am = reduced.alias
     when_defined = {s.name() for w in am.flat.whens for s, _ in w.assignments}
     targets = [n for n in reduced.discrete if n not in when_defined]

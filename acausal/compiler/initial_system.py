@@ -4,7 +4,9 @@ Unknowns: every unknown of the index-1 system and every state. Equations: the in
 itself (so differentiated constraints hold at the start), the initial equations, and
 ``v = start`` for every continuous variable with fixed=True. If that leaves states
 undetermined, ``x = start`` is added for them (Modelica's rule; listed as a warning); if it
-over-determines the start, a StructuralError names the conflicting equations.
+over-determines the start, a StructuralError names the conflicting equations, except for
+initial equations that are only structurally redundant: those are set aside and checked at
+the solution (an inconsistent one is named then).
 
 The system is sorted and torn like the simulation system; its tearing variables are solved
 by Newton from their start values (``acausal.solver.initialize``).
@@ -17,11 +19,12 @@ import casadi as ca
 
 from ..lang.component import ModelError
 from ..lang.expressions import SX
-from .emit import ComposedBlocks, compose_blocks
+from .emit import ComposedBlocks, compose, compose_blocks
 from .flatten import FlatEquation
 from .index_reduction import ReducedModel
 from .sort_tear import SortedSystem, sort_and_tear
-from .structure import StructuralError, dulmage_mendelsohn, incidence, max_matching
+from .structure import (StructuralError, augment_matching, dulmage_mendelsohn, incidence,
+                        max_matching)
 
 
 @dataclass
@@ -31,17 +34,22 @@ class InitialSystem:
     unknowns: list[SX]
     guesses: dict[str, float]
     added_start_equations: list[str] = field(default_factory=list)
+    #: structurally redundant initial equations, (equation, residual of the iteration
+    #: variables), that must hold at the solution
+    redundant: list = field(default_factory=list)
 
     def __str__(self):
         lines = [f"initial system: {len(self.unknowns)} unknowns, "
                  f"{len(self.composed.z)} iteration variables"]
+        for e, _ in self.redundant:
+            lines.append(f"redundant initial equation (checked at the solution): {e.describe()}")
         if self.added_start_equations:
             lines.append("states fixed to their start values (no initial condition given): " +
                          ", ".join(self.added_start_equations))
         return "\n".join(lines) + "\n" + str(self.sorted)
 
 
-def build_initial_system(reduced: ReducedModel) -> InitialSystem:
+def build_initial_system(reduced: ReducedModel, modes=frozenset()) -> InitialSystem:
     am = reduced.alias
     variables = am.variables
     unknowns = list(reduced.unknowns) + list(reduced.states)
@@ -57,42 +65,54 @@ def build_initial_system(reduced: ReducedModel) -> InitialSystem:
                                 "fixed-start"))
     added = []
     n_u = len(unknowns)
-    if len(eqs) < n_u or True:
-        inc = incidence([e.residual for e in eqs], unknowns)
-        match = max_matching(len(eqs), n_u, inc)
-        if len(match) < len(eqs):
-            over, _ = dulmage_mendelsohn(len(eqs), n_u, inc, match)
+    inc = incidence([e.residual for e in eqs], unknowns)
+    match = max_matching(len(eqs), n_u, inc)
+    redundant = []
+    if len(match) < len(eqs):
+        # an unmatched initial equation may still be consistent (SteadyState of an integrator
+        # whose input is zero at the start): set it aside and check it at the solution
+        over, _ = dulmage_mendelsohn(len(eqs), n_u, inc, match)
+        unmatched = [i for i in range(len(eqs)) if i not in match]
+        n_dae = len(reduced.equations)
+        if any(i < n_dae for i in unmatched):
             lines = ["the initial conditions over-determine the model: these equations "
                      "conflict (remove a fixed=True or an initial equation):"]
             lines += [f"  - {eqs[i].describe()}" for i in over[:20]]
             raise StructuralError("\n".join(lines), [eqs[i] for i in over])
-        matched_vars = set(match.values())
-        state_idx = {s.name(): len(reduced.unknowns) + k for k, s in enumerate(reduced.states)}
-        for s in reduced.states:
-            j = state_idx[s.name()]
-            if j in matched_vars:
-                continue
-            v = variables.get(s.name())
-            start = 0.0 if v is None or v.start is None else v.start
+        redundant = [eqs[i] for i in unmatched]
+        keep = [i for i in range(len(eqs)) if i in match]
+        eqs = [eqs[i] for i in keep]
+        inc = [inc[i] for i in keep]
+        match = {k: match[i] for k, i in enumerate(keep)}
+    # states left undetermined get x = start: a candidate equation per state, kept when an
+    # augmenting path shows it determines something the other equations do not
+    first_state = len(reduced.unknowns)
+    for k, s in enumerate(reduced.states):
+        if len(match) == n_u:
+            break
+        v = variables.get(s.name())
+        start = 0.0 if v is None or v.start is None else v.start
+        inc.append([first_state + k])
+        if augment_matching(match, inc, len(eqs)):
             eqs.append(FlatEquation(s - start, v.owner if v else "", f"{s.name()} = "
                                     f"{start:g} (start value used as initial condition)",
                                     "default-start"))
             added.append(s.name())
-        if len(eqs) != n_u:
-            inc = incidence([e.residual for e in eqs], unknowns)
-            match = max_matching(len(eqs), n_u, inc)
-            over, under = dulmage_mendelsohn(len(eqs), n_u, inc, match)
-            lines = [f"the initial system has {len(eqs)} equations for {n_u} unknowns"]
-            lines += [f"  undetermined at the start: {unknowns[j].name()}" for j in under[:20]]
-            lines += [f"  conflicting: {eqs[i].describe()}" for i in over[:20]]
-            raise StructuralError("\n".join(lines))
-    system = sort_and_tear(eqs, unknowns, "the initial system")
+        else:
+            inc.pop()
+    if len(eqs) != n_u:
+        over, under = dulmage_mendelsohn(len(eqs), n_u, inc, match)
+        lines = [f"the initial system has {len(eqs)} equations for {n_u} unknowns"]
+        lines += [f"  undetermined at the start: {unknowns[j].name()}" for j in under[:20]]
+        raise StructuralError("\n".join(lines))
+    system = sort_and_tear(eqs, unknowns, "the initial system", modes)
     composed = compose_blocks(system, inline_linear=True)
     guesses = {}
     for t in composed.z:
         v = variables.get(t.name())
         guesses[t.name()] = 0.0 if v is None or v.start is None else v.start
-    return InitialSystem(system, composed, unknowns, guesses, added)
+    checks = [(e, compose(e.residual, composed.value)) for e in redundant]
+    return InitialSystem(system, composed, unknowns, guesses, added, checks)
 
 
 def _fmt(e):

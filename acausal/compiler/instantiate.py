@@ -14,7 +14,7 @@ import casadi as ca
 import numpy as np
 
 from ..lang.component import Component, Model, ModelError, ParameterError, ParamInstance
-from ..lang.expressions import SymbolTable, active_table
+from ..lang.expressions import SymbolTable
 
 
 @dataclass

@@ -70,16 +70,18 @@ class SortedSystem:
         return "\n".join(lines)
 
 
-def solve_for(residual: SX, var: SX):
+def solve_for(residual: SX, var: SX, modes=frozenset()):
     """Explicit solution of residual(var) = 0 if var enters linearly, else None.
 
-    A coefficient that depends on an event condition ($cond...) may vanish in another mode
-    (``tau = if locked then sa else tau_slide``): such an equation is not solved for that
-    variable; the variable is left to the algebraic loop it belongs to."""
+    A coefficient that depends on a mode (an event condition $cond..., or a discrete variable
+    named in `modes`) may vanish in another mode (``tau = if locked then sa else tau_slide``):
+    such an equation is not solved for that variable; the variable is left to the algebraic
+    loop it belongs to, which is solved as a whole in every mode."""
     J = ca.jacobian(residual, var)
     if J.is_zero() or ca.depends_on(J, var):
         return None
-    if not J.is_constant() and any(s.name().startswith("$cond") for s in ca.symvar(J)):
+    if not J.is_constant() and any(s.name().startswith("$cond") or s.name() in modes
+                                   for s in ca.symvar(J)):
         return None
     if J.is_constant() and float(ca.evalf(J)) == 0.0:
         return None
@@ -88,7 +90,8 @@ def solve_for(residual: SX, var: SX):
 
 
 def sort_and_tear(equations: list[FlatEquation], unknowns: list[SX],
-                  what: str = "the model") -> SortedSystem:
+                  what: str = "the model", modes=frozenset()) -> SortedSystem:
+    """BLT-sort and tear; `modes` names the discrete variables (see solve_for)."""
     n = len(unknowns)
     if len(equations) != n:
         raise ModelError(f"{what}: {len(equations)} equations for {n} unknowns")
@@ -117,17 +120,18 @@ def sort_and_tear(equations: list[FlatEquation], unknowns: list[SX],
         if len(members) == 1:
             i = members[0]
             j = match[i]
-            sol = solve_for(residuals[i], unknowns[j])
+            sol = solve_for(residuals[i], unknowns[j], modes)
             if sol is not None:
                 blocks.append(Block(explicit=[(unknowns[j], i, sol)]))
             else:
                 blocks.append(Block(tear=[unknowns[j]], residuals=[(i, residuals[i])]))
             continue
-        blocks.append(_tear(members, [match[i] for i in members], inc, residuals, unknowns))
+        blocks.append(_tear(members, [match[i] for i in members], inc, residuals, unknowns,
+                            modes))
     return SortedSystem(equations, unknowns, blocks)
 
 
-def _tear(eqs, vars_, inc, residuals, unknowns) -> Block:
+def _tear(eqs, vars_, inc, residuals, unknowns, modes) -> Block:
     vset = set(vars_)
     eq_vars = {i: [j for j in inc[i] if j in vset] for i in eqs}
     var_eqs = {j: [] for j in vars_}
@@ -141,7 +145,7 @@ def _tear(eqs, vars_, inc, residuals, unknowns) -> Block:
 
     def solution(i, j):
         if (i, j) not in cache:
-            cache[(i, j)] = solve_for(residuals[i], unknowns[j])
+            cache[(i, j)] = solve_for(residuals[i], unknowns[j], modes)
         return cache[(i, j)]
 
     while unknown:

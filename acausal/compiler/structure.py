@@ -46,16 +46,37 @@ def incidence(residuals: list, syms: list) -> list[list[int]]:
 
 
 def max_matching(n_eq: int, n_var: int, inc: list[list[int]]) -> dict[int, int]:
-    """Maximum matching equation index -> variable index (Hopcroft-Karp)."""
+    """Maximum matching equation index -> variable index (Hopcroft-Karp).
+
+    Nodes are integers (equations 0..n_eq-1, variables n_eq..): networkx iterates sets of
+    nodes, and integer hashes, unlike string hashes, do not change between runs, so the
+    matching (and with it state selection and sorting) is deterministic."""
     g = nx.Graph()
-    eqs = [("e", i) for i in range(n_eq)]
-    g.add_nodes_from(eqs, bipartite=0)
-    g.add_nodes_from([("v", j) for j in range(n_var)], bipartite=1)
+    g.add_nodes_from(range(n_eq + n_var))
     for i, js in enumerate(inc):
         for j in js:
-            g.add_edge(("e", i), ("v", j))
-    m = nx.bipartite.hopcroft_karp_matching(g, top_nodes=eqs)
-    return {k[1]: v[1] for k, v in m.items() if k[0] == "e"}
+            g.add_edge(i, n_eq + j)
+    m = nx.bipartite.hopcroft_karp_matching(g, top_nodes=range(n_eq))
+    return {k: v - n_eq for k, v in m.items() if k < n_eq}
+
+
+def augment_matching(match: dict[int, int], inc: list[list[int]], i: int) -> bool:
+    """Try to match equation i by an augmenting path (match is updated in place)."""
+    eq_of = {j: e for e, j in match.items()}
+    seen = set()
+
+    def visit(e):
+        for j in inc[e]:
+            if j in seen:
+                continue
+            seen.add(j)
+            if j not in eq_of or visit(eq_of[j]):
+                match[e] = j
+                eq_of[j] = e
+                return True
+        return False
+
+    return visit(i)
 
 
 def dulmage_mendelsohn(n_eq, n_var, inc, match):

@@ -52,6 +52,9 @@ class Initializer:
                                  [ca.vertcat(*xs) if xs else ca.SX(0, 1),
                                   ca.vertcat(*zs) if zs else ca.SX(0, 1)])
         self.res_text = [ini.sorted.equations[i].describe() for i in ini.composed.residual_eq]
+        self.redundant_text = [e.describe() for e, _ in ini.redundant]
+        self.redundant = ca.Function("init_redundant", args, [ca.vertcat(*[r for _, r in ini.redundant])
+                                                              if ini.redundant else ca.SX(0, 1)])
         self.guess = np.array([ini.guesses[s.name()] for s in ini.composed.z])
         self.uses_homotopy = ca.depends_on(res, HOMOTOPY_LAMBDA) if self.n_zi else False
         self.i_lambda = em.d_names.index(HOMOTOPY_LAMBDA.name())
@@ -112,5 +115,14 @@ class Initializer:
                          ", ".join(f"{s.name()}={v:.4g}" for s, v in
                                    zip(self.ini.composed.z, zi)) + ".")
             raise InitializationError("\n".join(lines))
+        if self.redundant_text:
+            r = np.array(self.redundant(zi, p, d, t)).ravel()
+            bad = [k for k in range(len(r)) if not abs(r[k]) <= 1e-8 * (1 + np.max(np.abs(zi),
+                                                                                  initial=0))]
+            if bad:
+                raise InitializationError(
+                    "the initial conditions are inconsistent: these initial equations are "
+                    "redundant and do not hold at the start point found:\n" + "\n".join(
+                        f"  - {self.redundant_text[k]}: residual {r[k]:.4g}" for k in bad))
         x, z = self.point(zi, p, d, t)
         return np.array(x).ravel(), np.array(z).ravel()

@@ -91,9 +91,12 @@ def test_integrator_steady_state_in_a_loop():
 
 
 def test_integrator_steady_state_with_a_given_input_is_over_determined():
-    from acausal.compiler.structure import StructuralError
-    with pytest.raises(StructuralError, match="over-determine"):
+    # der(y) = k*u with u = 1 and der(y) = 0: the redundant initial equation is named as
+    # inconsistent at the start point
+    from acausal.lang import ModelError
+    with pytest.raises(ModelError, match="inconsistent") as err:
         loop(sources.Constant(k=1), continuous.Integrator(initType="SteadyState"))
+    assert "b" in str(err.value)
 
 
 def test_integrator_reset_to_set_input():

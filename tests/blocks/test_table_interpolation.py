@@ -14,7 +14,6 @@ import csv
 import importlib
 import importlib.util
 import math
-import os
 import sys
 import types
 from pathlib import Path
@@ -665,14 +664,9 @@ def test_piece_is_robust_at_rounded_event_times():
 # MSL reference results (ModelicaTest.Tables.CombiTimeTable, Dymola)
 
 
-def shared_dir():
-    return Path(os.environ.get("ACAUSAL_SHARED", "/work/shared"))
-
-
 def read_reference(short_name):
-    path = shared_dir() / "reference" / "msl" / short_name / "reference.csv"
-    if not path.is_file():
-        pytest.skip(f"MSL reference {path} not available (set ACAUSAL_SHARED)")
+    from shared_data import shared_path
+    path = shared_path("reference", "msl", short_name, "reference.csv")
     with open(path, newline="") as fh:
         rows = list(csv.reader(fh))
     names = rows[0]

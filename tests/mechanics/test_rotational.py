@@ -32,16 +32,6 @@ from acausal.library.mechanics.rotational import (AccSensor, Accelerate, AngleSe
                                                   TorqueSensor, TorqueStep)
 from acausal.simulate import simulate
 
-MODE_COEFFICIENT_BUG = ("compiler (sort_tear.solve_for): an equation is solved explicitly for "
-                        "a variable whose coefficient depends on discrete values (tau = if "
-                        "locked then sa else ...), which divides by zero in the other mode: "
-                        "NaN, event iteration does not converge (reproducer: "
-                        "test_repro_mode_dependent_coefficient)")
-INITIAL_SYSTEM_BUG = ("compiler (initial_system): with two variables equal to der(x) (v = der(x) "
-                      "in Position, w = der(phi) in the Inertia it drives) and the state v not "
-                      "fixed, the matching leaves the non-state y unmatched instead of adding "
-                      "v = start: 'the initial system has 4 equations for 5 unknowns' "
-                      "(reproducer: test_repro_initial_system_with_two_derivative_aliases)")
 
 
 @contextlib.contextmanager
@@ -258,7 +248,6 @@ class FrictionStickSlip(Model):
         connect(self.inertia.flange_b, self.friction.flange_a)
 
 
-@pytest.mark.xfail(reason=MODE_COEFFICIENT_BUG, strict=True)
 def test_bearing_friction_sticks_below_and_slides_above_breakaway():
     with time_limit(30):
         res = simulate(FrictionStickSlip)
@@ -379,7 +368,6 @@ class Prescribed(Model):
         connect(self.ref.y, self.accelerate.a_ref)
 
 
-@pytest.mark.xfail(reason=INITIAL_SYSTEM_BUG, strict=True)
 def test_prescribed_motion_sources():
     res = simulate(Prescribed, tolerance=1e-8)
     t = res.time
@@ -447,7 +435,6 @@ class ModeCoefficient(Model):
                 0 == if_else(self.b, self.y - 1, self.z - 1), self.y + self.z == 3]
 
 
-@pytest.mark.xfail(reason=MODE_COEFFICIENT_BUG, strict=True)
 def test_repro_mode_dependent_coefficient():
     res = simulate(ModeCoefficient)
     assert res["x"][-1] == pytest.approx(1.5, abs=1e-6)
@@ -477,8 +464,6 @@ assert abs(res["x"][-1] - 2.0 * 0.5403023058681398) < 1e-4, res["x"][-1]
 """
 
 
-@pytest.mark.xfail(reason=INITIAL_SYSTEM_BUG + "; it depends on PYTHONHASHSEED (set iteration "
-                          "order), hence one run per seed", strict=True)
 def test_repro_initial_system_with_two_derivative_aliases():
     failed = []
     for seed in range(8):

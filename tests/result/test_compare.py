@@ -4,7 +4,6 @@ independent reference tool shared/tools/compare_results.py (run as a subprocess)
 import importlib
 import json
 import math
-import os
 import subprocess
 import sys
 from pathlib import Path
@@ -16,9 +15,7 @@ from acausal.result import ComparisonReport, Result, compare
 from acausal.result.compare import DEFAULT_ABS, DEFAULT_REL, MissingSignalError
 
 REPO = Path(__file__).resolve().parents[2]
-SHARED = Path(os.environ.get("ACAUSAL_SHARED", REPO.parent / "shared"))
-TOOL = SHARED / "tools" / "compare_results.py"
-FIRST_CSV = SHARED / "reference" / "msl" / "First" / "reference.csv"
+from shared_data import shared_path  # noqa: E402
 
 
 def _one(t, y, name="y"):
@@ -177,10 +174,8 @@ def test_many_signals_are_processed_in_chunks(monkeypatch):
 # ------------------------------------------------- agreement with the shared tool
 
 def _tool(ref_csv, res_csv, rel, abs_tol, time_tol=None):
-    if not TOOL.exists():
-        pytest.skip(f"reference tool not found at {TOOL} (set ACAUSAL_SHARED to the "
-                    f"folder holding tools/compare_results.py)")
-    cmd = [sys.executable, str(TOOL), str(ref_csv), str(res_csv), "--json", "--check-ref-grid",
+    tool = shared_path("tools", "compare_results.py")
+    cmd = [sys.executable, str(tool), str(ref_csv), str(res_csv), "--json", "--check-ref-grid",
            "--rel", repr(rel), "--abs", repr(abs_tol)]
     if time_tol is not None:
         cmd += ["--time-tol", repr(time_tol)]
@@ -261,8 +256,8 @@ def test_agrees_with_reference_tool_with_explicit_time_tolerance(tmp_path):
     _assert_same(rep, _tool(tmp_path / "ref.csv", tmp_path / "res.csv", 1e-3, 1e-6, 0.01))
 
 
-@pytest.mark.skipif(not FIRST_CSV.exists(), reason=f"{FIRST_CSV} not present")
 def test_agrees_with_reference_tool_on_msl_first(tmp_path):
+    FIRST_CSV = shared_path("reference", "msl", "First", "reference.csv")
     ref = Result.from_csv(FIRST_CSV)
     data = ref.data.copy()
     data[:, 0] *= 1.001                              # inside the tube (ratio 0.5)

@@ -2,7 +2,6 @@
 the binTrans layout cross-checked with scipy.io.loadmat, error messages."""
 
 import importlib
-import os
 
 import numpy as np
 import pytest
@@ -11,8 +10,7 @@ import scipy.io
 from acausal.result import Result, ResultFileError, read_mat4, write_mat4
 from acausal.result.mat4 import mat4_text
 
-SHARED = os.environ.get("ACAUSAL_SHARED", "/work/shared")
-FIRST_CSV = os.path.join(SHARED, "reference", "msl", "First", "reference.csv")
+from shared_data import shared_path  # noqa: E402
 
 
 def _event_result():
@@ -203,8 +201,8 @@ def test_csv_errors_name_file_line_and_column(tmp_path, text, words):
         assert w in msg
 
 
-@pytest.mark.skipif(not os.path.exists(FIRST_CSV), reason=f"{FIRST_CSV} not present")
 def test_reads_msl_reference_csv_exactly(tmp_path):
+    FIRST_CSV = shared_path("reference", "msl", "First", "reference.csv")
     r = Result.from_csv(FIRST_CSV)
     assert r.names == ["damper.phi_rel", "damper.w_rel", "inertia3.phi", "inertia3.w"]
     assert len(r) == 2002 and r["time"][-1] == r["time"][-2] == 1.0
