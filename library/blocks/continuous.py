@@ -11,9 +11,9 @@ from __future__ import annotations
 import casadi as ca
 import numpy as np
 
-from acausal import (Assert, BooleanInput, IntegerParameter, Parameter, ParameterError,
-                     RealInput, RealOutput, Variable, connect, der, if_else, initial,
-                     logical_and, logical_not, logical_or, noEvent, reinit, when)
+from acausal import (Assert, BooleanInput, Parameter, ParameterError, RealInput, Variable,
+                     connect, der, if_else, initial, logical_and, logical_not, logical_or,
+                     noEvent, reinit, when)
 from .interfaces import MIMO, SISO, SVcontrol, set_default_start, sub_modifiers
 from .math import Add, Add3, Gain
 from .nonlinear import Limiter

@@ -11,8 +11,7 @@ import math as _math
 import casadi as ca
 import numpy as np
 
-from acausal import (IntegerParameter, Parameter, ParameterError, RealInput, RealOutput,
-                     if_else, noEvent)
+from acausal import IntegerParameter, Parameter, RealInput, RealOutput, if_else, noEvent
 from .interfaces import (Block, BooleanInput, BooleanOutput, IntegerInput, MIMO, MISO, SI2SO,
                          SISO)
 

@@ -13,11 +13,10 @@ import math
 import casadi as ca
 import numpy as np
 
-from acausal import (Integer, IntegerParameter, ModelError, Parameter, ParameterError,
-                     Variable, if_else, initial, logical_and, logical_or, noEvent, pre, time,
-                     when)
-from .interfaces import (Block, BooleanOutput, BooleanSignalSource, IntegerOutput,
-                         IntegerSignalSource, IntegerSO, MO, RealOutput, SignalSource, SO)
+from acausal import (Integer, IntegerParameter, Parameter, ParameterError, Variable, if_else,
+                     initial, logical_and, logical_or, noEvent, pre, time, when)
+from .interfaces import (Block, BooleanOutput, BooleanSignalSource, IntegerSignalSource,
+                         IntegerSO, MO, RealOutput, SignalSource, SO)
 
 SMALL = 1e-60            # Modelica.Constants.small
 EPS = float(np.finfo(float).eps)   # Modelica.Constants.eps
