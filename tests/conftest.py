@@ -8,6 +8,7 @@ import pytest
 
 from shared_data import missing as _missing, shared_root
 
+
 @pytest.fixture
 def msl_reference():
     """``msl_reference(name)``: the folder of an MSL reference result

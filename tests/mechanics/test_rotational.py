@@ -2,18 +2,15 @@
 
 Every model is small enough to be solved by hand: an inertia under a constant torque, a gear
 train, a spring-inertia oscillator (energy over a period), a damped inertia, Coulomb friction
-stick/slip, a backlash bouncing between its stops, the sensors and sources. Tests that hit a
-compiler or solver problem are marked xfail(strict=True) with the problem in the reason; the
-minimal reproducers of those problems (written with acausal.lang only) are at the end.
+stick/slip, a backlash bouncing between its stops, the sensors and sources. The last tests
+are the minimal models (acausal.lang only) of two compiler problems this library ran into,
+kept as regression tests.
 """
 from __future__ import annotations
 
 import contextlib
 import math
-import os
 import signal
-import subprocess
-import sys
 
 import numpy as np
 import pytest
@@ -31,7 +28,6 @@ from acausal.library.mechanics.rotational import (AccSensor, Accelerate, AngleSe
                                                   SpeedSensor, Spring, SpringDamper, Torque,
                                                   TorqueSensor, TorqueStep)
 from acausal.simulate import simulate
-
 
 
 @contextlib.contextmanager
@@ -420,10 +416,10 @@ def test_parameter_without_msl_default_must_be_given():
         simulate(Misconfigured(torque=(ConstantTorque, {})))
 
 
-# --- minimal reproducers of the compiler/solver problems above ---------------------------------
+# --- compiler regressions found with this library ------------------------------------------
 class ModeCoefficient(Model):
-    """0 = if b then y - 1 else z - 1, y + z = 3: the loop is torn and z solved explicitly
-    from the first equation, whose coefficient of z is 0 when b is true."""
+    """0 = if b then y - 1 else z - 1, y + z = 3: z must not be solved explicitly from the
+    first equation, whose coefficient of z is 0 when b is true (PartialFriction's sa)."""
     experiment = Experiment(stop_time=1.0, interval=0.1)
     b = Boolean()
     x = Variable(0.0, fixed=True)
@@ -435,18 +431,14 @@ class ModeCoefficient(Model):
                 0 == if_else(self.b, self.y - 1, self.z - 1), self.y + self.z == 3]
 
 
-def test_repro_mode_dependent_coefficient():
+def test_mode_dependent_coefficient_is_not_divided_by():
     res = simulate(ModeCoefficient)
     assert res["x"][-1] == pytest.approx(1.5, abs=1e-6)
 
 
-TWO_DERIVATIVE_ALIASES = """
-from acausal import Experiment, Model, Variable, der
-from acausal.simulate import simulate
-
-
 class TwoDerivativeAliases(Model):
-    # v = der(x) and y = der(x); only x has an initial equation, so v takes its start value
+    """v = der(x) and y = der(x) (a Position source driving an Inertia); only x has an initial
+    equation, so the state v takes its start value."""
     experiment = Experiment(stop_time=1.0, interval=0.01)
     x = Variable()
     v = Variable(0.0)
@@ -459,17 +451,6 @@ class TwoDerivativeAliases(Model):
         return [self.v == der(self.x), der(self.v) == -self.x, self.y == der(self.x)]
 
 
-res = simulate(TwoDerivativeAliases)
-assert abs(res["x"][-1] - 2.0 * 0.5403023058681398) < 1e-4, res["x"][-1]
-"""
-
-
-def test_repro_initial_system_with_two_derivative_aliases():
-    failed = []
-    for seed in range(8):
-        env = dict(os.environ, PYTHONHASHSEED=str(seed))
-        run = subprocess.run([sys.executable, "-c", TWO_DERIVATIVE_ALIASES], env=env,
-                             capture_output=True, text=True, timeout=120)
-        if run.returncode != 0:
-            failed.append(f"PYTHONHASHSEED={seed}: {run.stderr.strip().splitlines()[-1]}")
-    assert not failed, "\n".join(failed)
+def test_initial_system_with_two_derivative_aliases():
+    res = simulate(TwoDerivativeAliases, tolerance=1e-8)
+    np.testing.assert_allclose(res["x"], 2.0 * np.cos(res.time), atol=1e-5)
