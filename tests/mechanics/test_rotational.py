@@ -259,6 +259,38 @@ def test_bearing_friction_sticks_below_and_slides_above_breakaway():
     assert len(res.events) < 10
 
 
+class FrictionStop(Model):
+    """A spinning inertia (J = 1.5 kg.m2) on a bearing with constant friction 1 N.m, mounted on
+    a fixed housing (useSupport=True): it decelerates, stops at t = J*|w0|/1 and stays stuck."""
+    experiment = Experiment(stop_time=5.0, interval=0.01)
+    w0 = 2.0
+
+    def build(self):
+        self.inertia = Inertia(J=1.5, phi={"start": 0, "fixed": True},
+                               w={"start": self.w0, "fixed": True})
+        self.friction = BearingFriction(tau_pos=[[0, 1.0]], useSupport=True)
+        self.fixed = Fixed()
+        connect(self.inertia.flange_b, self.friction.flange_a)
+        connect(self.friction.support, self.fixed.flange)
+
+
+@pytest.mark.parametrize("w0", [2.0, -2.0])
+def test_bearing_friction_stops_a_spinning_inertia(w0):
+    model = type("FrictionStop", (FrictionStop,), {"w0": w0})
+    res = simulate(model)
+    sign = math.copysign(1.0, w0)
+    assert [t for t, _ in res.events] == [pytest.approx(3.0, abs=1e-6)]
+    assert res.value("friction.mode", 1.0) == (rot.PartialFriction.Forward if w0 > 0 else
+                                               rot.PartialFriction.Backward)
+    assert res.value("inertia.w", 1.0) == pytest.approx(w0 - sign * 1.0 / 1.5)
+    after = res.time > 3.05
+    np.testing.assert_allclose(res["inertia.w"][after], 0.0, atol=1e-12)
+    np.testing.assert_allclose(res["inertia.phi"][after], sign * 3.0, atol=1e-6)
+    assert res["friction.locked"][-1] == 1 and res["friction.mode"][-1] == 0
+    # the housing takes the friction torque while sliding
+    assert res.value("friction.support.tau", 1.0) == pytest.approx(-sign * 1.0)
+
+
 # --- sensors and sources -----------------------------------------------------------------------
 class Sensed(Model):
     """InertiaUnderTorque with every sensor attached (torque and power sensors in the path)."""
