@@ -163,7 +163,7 @@ def eliminate_aliases(flat: FlatModel) -> AliasModel:
     # choose representatives: rebuild classes and pick the best member
     classes: dict[str, list[tuple[str, float]]] = {}
     names = set(parent) | {p for p, _ in parent.values()} | set(constant)
-    for x in names:
+    for x in sorted(names):
         r, s = find(x)
         classes.setdefault(r, []).append((x, s))
     for r in classes:

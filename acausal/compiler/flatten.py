@@ -380,7 +380,8 @@ def _flatten(tree, table, root):
             link_vars(va, "inside", vb, "inside", f"connect({a}, {b})")
     for cut in graph.cuts:
         ra, rb = graph.nodes[cut.a], graph.nodes[cut.b]
-        res = SX(type(ra).equality_constraint(ra, rb))
+        res = type(ra).equality_constraint(ra, rb)
+        res = ca.vertcat(*res) if isinstance(res, (list, tuple)) else SX(res)
         for k in range(res.numel()):
             eqs.append(FlatEquation(res[k], cut.origin, f"equalityConstraint({cut.a}, {cut.b})"
                                     f"[{k + 1}] = 0", "loop-residue"))

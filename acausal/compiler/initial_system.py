@@ -32,7 +32,7 @@ class InitialSystem:
     sorted: SortedSystem
     composed: ComposedBlocks
     unknowns: list[SX]
-    guesses: dict[str, float]
+    guesses: dict[str, SX]          # start values of the iteration variables (of parameters)
     added_start_equations: list[str] = field(default_factory=list)
     #: structurally redundant initial equations, (equation, residual of the iteration
     #: variables), that must hold at the solution
@@ -91,11 +91,11 @@ def build_initial_system(reduced: ReducedModel, modes=frozenset()) -> InitialSys
         if len(match) == n_u:
             break
         v = variables.get(s.name())
-        start = 0.0 if v is None or v.start is None else v.start
+        start = _start_of(v)
         inc.append([first_state + k])
         if augment_matching(match, inc, len(eqs)):
             eqs.append(FlatEquation(s - start, v.owner if v else "", f"{s.name()} = "
-                                    f"{start:g} (start value used as initial condition)",
+                                    f"{_fmt(start)} (start value used as initial condition)",
                                     "default-start"))
             added.append(s.name())
         else:
@@ -107,12 +107,18 @@ def build_initial_system(reduced: ReducedModel, modes=frozenset()) -> InitialSys
         raise StructuralError("\n".join(lines))
     system = sort_and_tear(eqs, unknowns, "the initial system", modes)
     composed = compose_blocks(system, inline_linear=True)
-    guesses = {}
-    for t in composed.z:
-        v = variables.get(t.name())
-        guesses[t.name()] = 0.0 if v is None or v.start is None else v.start
+    guesses = {t.name(): _start_of(variables.get(t.name())) for t in composed.z}
     checks = [(e, compose(e.residual, composed.value)) for e in redundant]
     return InitialSystem(system, composed, unknowns, guesses, added, checks)
+
+
+def _start_of(v) -> SX:
+    """The start value of a variable (a number or a parameter expression); 0 if none."""
+    if v is None:
+        return SX(0)
+    if v.start_expr is not None:
+        return v.start_expr
+    return SX(0.0 if v.start is None else v.start)
 
 
 def _fmt(e):

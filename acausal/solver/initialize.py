@@ -55,7 +55,9 @@ class Initializer:
         self.redundant_text = [e.describe() for e, _ in ini.redundant]
         self.redundant = ca.Function("init_redundant", args, [ca.vertcat(*[r for _, r in ini.redundant])
                                                               if ini.redundant else ca.SX(0, 1)])
-        self.guess = np.array([ini.guesses[s.name()] for s in ini.composed.z])
+        guesses = [ini.guesses[s.name()] for s in ini.composed.z]
+        self.f_guess = ca.Function("init_guess", [p], [ca.vertcat(*guesses) if guesses
+                                                       else ca.SX(0, 1)])
         self.uses_homotopy = ca.depends_on(res, HOMOTOPY_LAMBDA) if self.n_zi else False
         self.i_lambda = em.d_names.index(HOMOTOPY_LAMBDA.name())
         self.i_initial = em.d_names.index(_INITIAL.name())
@@ -90,11 +92,12 @@ class Initializer:
         return zi, nr, nr <= tol * 1e3 * (1 + np.max(np.abs(zi)))
 
     def solve(self, p, d, t):
-        zi = self.guess.copy()
+        guess = np.array(self.f_guess(p)).ravel()
+        zi = guess.copy()
         zi, nr, ok = self.newton(zi, p, d, t)
         if not ok and self.uses_homotopy:
             d_h = d.copy()
-            zh = self.guess.copy()
+            zh = guess.copy()
             ok = True
             for lam in np.linspace(0.0, 1.0, 21):
                 d_h[self.i_lambda] = lam

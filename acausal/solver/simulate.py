@@ -158,27 +158,36 @@ class Simulator:
         return np.any((lit != frozen) & self.state_cross[:, None], axis=0)
 
     def next_time_event(self, p, d, t, t_stop):
+        """The next instant after t where a relation of time (and parameters) changes."""
         if not np.any(self.affine):
-            return np.inf, []
+            return np.inf
         g, dg = self.f_time(np.zeros(self.nx), np.zeros(self.nz), p, d, t)
         g, dg = np.array(g).ravel(), np.array(dg).ravel()
-        best, which = np.inf, []
         scale = max(1.0, abs(t), abs(t_stop))
-        for k in np.nonzero(self.affine)[0]:
-            if dg[k] == 0:
-                continue
+        best = np.inf
+        for k in np.nonzero(self.affine & (dg != 0))[0]:
             te = t - g[k] / dg[k]
-            if te <= t + 1e-14 * scale:
-                # at or behind us: the relation's frozen value must already be its new side
-                continue
-            if te < best - 1e-14 * scale:
-                best, which = te, [k]
-            elif abs(te - best) <= 1e-14 * scale:
-                which.append(k)
-        return best, which
+            if te > t + 1e-12 * scale:      # at or behind t: already taken into account
+                best = min(best, te)
+        return best
 
     # --- event iteration ------------------------------------------------------------------
-    def event_iteration(self, t, x, z, p, d, forced=None, at_init=False):
+    def condition_values(self, x, z, p, d, t):
+        """Truth values of the relations at an event instant.
+
+        A relation of time whose own crossing is at this instant (within 1e-12 relative, so
+        that 0.1*3 and 0.3 are the same instant) takes the value it has just after it; every
+        other relation is evaluated literally."""
+        g = np.array(self.f_cross(x, z, p, d, t)).ravel()
+        lit = self.literal(g)
+        if np.any(self.affine):
+            gt, dg = self.f_time(x, z, p, d, t)
+            gt, dg = np.array(gt).ravel(), np.array(dg).ravel()
+            at = self.affine & (np.abs(gt) <= 1e-12 * max(1.0, abs(t)) * np.abs(dg)) & (dg != 0)
+            lit[at] = (dg[at] > 0).astype(float)
+        return lit
+
+    def event_iteration(self, t, x, z, p, d, at_init=False):
         """Returns (x, z, d, terminate_message)."""
         d = d.copy()
         x = x.copy()
@@ -186,19 +195,12 @@ class Simulator:
         for k, j in self.pre_map:
             if j is not None:
                 d[k] = out[j]
-            elif at_init:
-                pass
         terminate = None
         for _ in range(MAX_EVENT_ITERATIONS):
             z = self.solve_alg(x, z, p, d, t)
             new = d.copy()
             if len(self.cond_idx):
-                g = np.array(self.f_cross(x, z, p, d, t)).ravel()
-                lit = self.literal(g)
-                if forced:
-                    for k, v in forced.items():
-                        lit[k] = v
-                new[self.cond_idx] = lit
+                new[self.cond_idx] = self.condition_values(x, z, p, d, t)
             if len(self.upd_idx):
                 new[self.upd_idx] = np.array(self.f_upd(x, z, p, new, t)).ravel()
             reinit = False
@@ -294,7 +296,7 @@ class Simulator:
         wall0 = _time.perf_counter()
         try:
             while t < tf - 1e-14 * max(1.0, abs(tf)):
-                te, which = self.next_time_event(p, d, t, tf)
+                te = self.next_time_event(p, d, t, tf)
                 seg_end = min(te, tf)
                 pts = grid[(grid > t + 1e-14 * max(1, abs(t))) & (grid < seg_end - 1e-14 *
                                                                    max(1, abs(seg_end)))]
@@ -320,21 +322,15 @@ class Simulator:
                         progress(t)
                 if state_event is not None:
                     t, x, z = state_event
-                    forced = None
                     kind = "state event"
                 elif seg_end == te and te <= tf:
-                    # time event at the end of this segment: the relations flip to the side
-                    # their slope points to
-                    g, dg = self.f_time(x, z, p, d, t)
-                    dg = np.array(dg).ravel()
-                    forced = {int(k): float(dg[k] > 0) for k in which}
                     kind = "time event"
                 else:
                     continue
                 # the left limit is already recorded at t (last integration point)
                 if last_time() != t:
                     record(t, x, z, d.copy())
-                x, z, d, term = self.event_iteration(t, x, z, p, d, forced)
+                x, z, d, term = self.event_iteration(t, x, z, p, d)
                 events.append((t, kind))
                 record(t, x, z, d.copy())
                 if term:

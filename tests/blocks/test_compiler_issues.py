@@ -60,12 +60,7 @@ class PeriodCounter(Model):
         return [when(time >= 0.25 * (pre(self.n) + 1), self.n == pre(self.n) + 1)]
 
 
-@pytest.mark.xfail(reason="since 4234524 a time-event condition stays forced through the whole "
-                          "event iteration: after n := pre(n) + 1 the relation time >= "
-                          "0.25*(pre(n) + 1) is false again, but stays frozen true, so the "
-                          "when-clause never sees a rising edge again (n stops at 1). Keep a "
-                          "relation forced only while its crossing function is still zero "
-                          "within the rounding tolerance", strict=True)
+
 def test_when_clause_counting_periods_with_time_events():
     res = simulate(PeriodCounter)
     assert [round(t, 12) for t, _ in res.events] == [0.25, 0.5, 0.75]
@@ -86,10 +81,6 @@ class StartFromParameter(Model):
         return [der(self.x) == -self.x]
 
 
-@pytest.mark.xfail(reason="initial_system uses only the numeric start value (FlatVariable.start) "
-                          "for 'x = start' of states without an initial condition, and for the "
-                          "Newton guesses; a start given as a parameter expression "
-                          "(start_expr) is ignored and 0 is used", strict=True)
 def test_start_value_given_by_a_parameter():
     res = simulate(StartFromParameter)
     assert res["x"][0] == pytest.approx(2.0)

@@ -121,11 +121,6 @@ def test_pulse_with_limited_number_of_periods():
     assert np.all(res0["p.y"] == 0)
 
 
-@pytest.mark.xfail(reason="solver: time-event conditions stay forced through the event "
-                          "iteration, so the period counter's when-clause fires only once "
-                          "(see test_compiler_issues.py::test_when_clause_counting_periods_"
-                          "with_time_events); Pulse and Trapezoid pass only because their "
-                          "other relations trigger a literal re-evaluation", strict=True)
 def test_sawtooth():
     res = run({"s": sources.SawTooth(amplitude=2, period=0.5, startTime=0.2, nperiod=3)},
               stop_time=2)

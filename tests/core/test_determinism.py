@@ -75,9 +75,6 @@ def test_results_do_not_depend_on_the_hash_seed(seeded_runs):
                 assert first[name][key] == other[name][key], (name, key)
 
 
-@pytest.mark.xfail(strict=True, reason="compiled.dump('alias') lists the aliases in an order "
-                   "that depends on PYTHONHASHSEED: eliminate_aliases builds the alias "
-                   "classes by iterating a set of names")
 def test_intermediate_forms_do_not_depend_on_the_hash_seed(seeded_runs):
     first = seeded_runs[0]
     for other in seeded_runs[1:]:

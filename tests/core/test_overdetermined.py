@@ -111,9 +111,6 @@ def test_a_tree_without_loop_has_no_cut():
     np.testing.assert_allclose(res["rot2.frame_a.R.s"], np.sin(PHI0 + A1 - A2), atol=1e-12)
 
 
-@pytest.mark.xfail(strict=True, reason="flatten wraps equality_constraint()'s value in SX(...)"
-                   ", which fails for a Python list of SX ([a.s*b.c - a.c*b.s]); a list "
-                   "should be vertcat'ed")
 def test_equality_constraint_may_return_a_list():
     compiled = compile_model(ring_model(rotation_components(Rot2List)))
     assert len(compiled.flat.graph.cuts) == 1
