@@ -386,3 +386,20 @@ def test_unknown_init_type():
         loop(sources.Constant(), continuous.FirstOrder(initType="Steady"))
     with pytest.raises(ModelError, match="y_strat"):
         loop(sources.Constant(), continuous.FirstOrder(y_strat=1))
+
+
+def test_no_init_starts_from_the_start_values():
+    """NoInit: no initial equation; the state takes its start value y(start=y_start) (and
+    a start modifier on y wins over y_start)."""
+    class N(Model):
+        experiment = Experiment(stop_time=1, interval=0.01, tolerance=TOL)
+
+        def build(self):
+            self.c = sources.Constant(k=1)
+            self.a = continuous.FirstOrder(T=0.5, initType="NoInit", y_start=2)
+            self.b = continuous.FirstOrder(T=0.5, y_start=2, y={"start": 3})
+            connect(self.c.y, self.a.u)
+            connect(self.c.y, self.b.u)
+    res = simulate(N)
+    assert close(res["a.y"], 1 + np.exp(-res.time / 0.5))
+    assert close(res["b.y"], 1 + 2 * np.exp(-res.time / 0.5))
