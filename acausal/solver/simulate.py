@@ -386,7 +386,7 @@ class Simulator:
         points differ by the integration error, so a round may find none: then the previous
         right end stands)."""
         tol = opts.event_tolerance * max(1.0, abs(t_b))
-        while t_b - t_a > tol:
+        while t_b - t_a > 1e-9 * max(1.0, abs(t_b)):
             pts = np.linspace(t_a, t_b, 17)[1:]
             X, Z = self.integrate(t_a, x_a, z_a, p, d, pts, opts)
             D = np.tile(d[:, None], (1, len(pts)))
@@ -397,6 +397,34 @@ class Simulator:
             t_b, x_b, z_b = pts[k], X[:, k], Z[:, k]
             if k > 0:
                 t_a, x_a, z_a = pts[k - 1], X[:, k - 1], Z[:, k - 1]
+        # below ~1e-9 the integrator cannot resolve the bracket; the cubic Hermite
+        # interpolant of the states (values and derivatives at both ends, error O(h^4))
+        # locates the crossing to `event_tolerance` by bisection
+        if t_b - t_a > tol and self.nx:
+            h = t_b - t_a
+            fa = np.array(self.f_ode(x_a, z_a, p, d, t_a)).ravel()
+            fb = np.array(self.f_ode(x_b, z_b, p, d, t_b)).ravel()
+
+            def state(t):
+                s = (t - t_a) / h
+                h00, h10 = 2 * s ** 3 - 3 * s ** 2 + 1, s ** 3 - 2 * s ** 2 + s
+                h01, h11 = -2 * s ** 3 + 3 * s ** 2, s ** 3 - s ** 2
+                x = h00 * x_a + h10 * h * fa + h01 * x_b + h11 * h * fb
+                return x, z_a + s * (z_b - z_a)
+
+            lo, hi = t_a, t_b
+            while hi - lo > tol:
+                mid = 0.5 * (lo + hi)
+                xm, zm = state(mid)
+                g = np.array(self.f_cross(xm, zm, p, d, mid))
+                if self.mismatch(g.reshape(-1, 1), d)[0]:
+                    hi = mid
+                else:
+                    lo = mid
+            if hi < t_b:
+                x_b, z_b = state(hi)
+                z_b = self.solve_alg(x_b, z_b, p, d, hi)
+                t_b = hi
         return t_b, x_b, z_b
 
     def _result(self, T, X, Z, D, p, status, message, events):
