@@ -1,8 +1,11 @@
 """Modelica.Mechanics.MultiBody: 3-D mechanics of rigid bodies (import name
-acausal.library.mechanics.multibody). Work in progress: ``frames``, ``interfaces``, ``world``."""
-from . import frames, interfaces, world
+acausal.library.mechanics.multibody). Work in progress: frames, interfaces, world, parts."""
+from . import frames, interfaces, parts, world
 from .interfaces import Frame, Frame_a, Frame_b, Frame_resolve, find_world
+from .parts import (Body, BodyBox, BodyCylinder, BodyShape, Fixed, FixedRotation,
+                    FixedTranslation, Mounting1D, PointMass)
 from .world import World
 
-__all__ = ["frames", "interfaces", "world", "Frame", "Frame_a", "Frame_b", "Frame_resolve",
-           "find_world", "World"]
+__all__ = ["frames", "interfaces", "parts", "world", "Frame", "Frame_a", "Frame_b",
+           "Frame_resolve", "find_world", "World", "Body", "BodyBox", "BodyCylinder",
+           "BodyShape", "Fixed", "FixedRotation", "FixedTranslation", "Mounting1D", "PointMass"]
