@@ -363,9 +363,10 @@ def _exception_message(e: BaseException, path: str | None = None, full: str | No
 def find_model(module, name: str | None, path: str):
     """The Model subclass to use: the one defined in ``module``, or the one named."""
     from .lang.component import Model
-    defined = [obj for obj in vars(module).values()
-               if isinstance(obj, type) and issubclass(obj, Model) and obj is not Model
-               and obj.__module__ == module.__name__]
+    defined = list(dict.fromkeys(
+        obj for obj in vars(module).values()
+        if isinstance(obj, type) and issubclass(obj, Model) and obj is not Model
+        and obj.__module__ == module.__name__))
     names = [c.__name__ for c in defined]
     if name is not None:
         obj = getattr(module, name, None)

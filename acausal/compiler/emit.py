@@ -105,6 +105,9 @@ class EmittedSystem:
     discrete_update: list[tuple[int, SX]]  # (index in d, expression) in evaluation order
     whens: list[dict]                    # condition, reinits [(x index, expr)], assigns, terminate
     asserts: list[tuple[SX, str, str]]
+    #: piecewise-polynomial time signals: (source, index of t0 in d, indices of the
+    #: coefficients in d per column); see acausal.lang.lookup
+    lookups: list = field(default_factory=list)
     _functions: dict = field(default_factory=dict, repr=False)
 
     @property
@@ -172,6 +175,17 @@ def emit(reduced, system: SortedSystem) -> EmittedSystem:
             d.append(info.sym), d_names.append(info.name), d_kinds.append("pre")
     for name in flat.inputs:
         d.append(flat.variables[name].sym), d_names.append(name), d_kinds.append("input")
+    lookups = []
+    for lk in getattr(table, "lookups", []):
+        t0_index = len(d)
+        d.append(lk.t0), d_names.append(lk.t0.name()), d_kinds.append("lookup")
+        coef_index = []
+        for row in lk.coef:
+            coef_index.append([])
+            for c in row:
+                coef_index[-1].append(len(d))
+                d.append(c), d_names.append(c.name()), d_kinds.append("lookup")
+        lookups.append((lk.source, t0_index, coef_index))
     for s, kind in special_symbols():
         d.append(s), d_names.append(s.name()), d_kinds.append(kind)
 
@@ -224,7 +238,7 @@ def emit(reduced, system: SortedSystem) -> EmittedSystem:
                          p, p_names, p_values, d, d_names, d_kinds, out_names, outputs,
                          crossings, [c.strict for c in flat.conditions],
                          [f"{c.text} [{c.origin}]" for c in flat.conditions], discrete_update,
-                         whens, asserts)
+                         whens, asserts, lookups)
 
 
 def _value_of(name, known, am, table):

@@ -157,14 +157,29 @@ class Simulator:
         frozen = d[self.cond_idx][:, None] > 0.5
         return np.any((lit != frozen) & self.state_cross[:, None], axis=0)
 
+    def update_lookups(self, d, t):
+        """Set the active pieces of the time tables for the interval starting at t."""
+        for source, i_t0, idx in self.em.lookups:
+            try:
+                t0, coef, _ = source.piece(t)
+            except ValueError as err:
+                raise SimulationError(f"time table at t = {t:.10g}: {err}") from None
+            d[i_t0] = t0
+            d[np.asarray(idx)] = np.asarray(coef)[:, :len(idx[0])]
+
     def next_time_event(self, p, d, t, t_stop):
-        """The next instant after t where a relation of time (and parameters) changes."""
+        """The next instant after t where a relation of time (and parameters) changes, or a
+        time table moves to its next piece."""
+        best = np.inf
+        scale = max(1.0, abs(t), abs(t_stop))
+        for source, _, _ in self.em.lookups:
+            t_next = source.piece(t)[2]
+            if t_next > t + 1e-12 * scale:
+                best = min(best, t_next)
         if not np.any(self.affine):
-            return np.inf
+            return best
         g, dg = self.f_time(np.zeros(self.nx), np.zeros(self.nz), p, d, t)
         g, dg = np.array(g).ravel(), np.array(dg).ravel()
-        scale = max(1.0, abs(t), abs(t_stop))
-        best = np.inf
         for k in np.nonzero(self.affine & (dg != 0))[0]:
             te = t - g[k] / dg[k]
             if te > t + 1e-12 * scale:      # at or behind t: already taken into account
@@ -195,6 +210,7 @@ class Simulator:
         for k, j in self.pre_map:
             if j is not None:
                 d[k] = out[j]
+        self.update_lookups(d, t)
         terminate = None
         for _ in range(MAX_EVENT_ITERATIONS):
             z = self.solve_alg(x, z, p, d, t)
@@ -279,6 +295,7 @@ class Simulator:
         t = t0
         # initialisation: fixed point of discrete values around the continuous solution
         d = self.initial_d(p)
+        self.update_lookups(d, t)
         d[self.i_initial] = 1.0
         x = np.zeros(self.nx)
         z = np.zeros(self.nz)

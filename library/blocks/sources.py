@@ -14,7 +14,7 @@ import casadi as ca
 import numpy as np
 
 from acausal import (Integer, IntegerParameter, Parameter, ParameterError, Variable, if_else,
-                     initial, logical_and, logical_or, noEvent, pre, time, when)
+                     initial, logical_and, logical_or, noEvent, pre, time, time_lookup, when)
 from .interfaces import (Block, BooleanOutput, BooleanSignalSource, IntegerSignalSource,
                          IntegerSO, MO, RealOutput, SignalSource, SO)
 
@@ -516,3 +516,67 @@ __all__ = ["RealExpression", "ContinuousClock", "Constant", "Step", "Ramp", "Sin
            "ExpSine", "Exponentials", "Pulse", "SawTooth", "Trapezoid", "TimeTable",
            "KinematicPTP", "KinematicPTP2", "BooleanConstant", "BooleanStep", "BooleanPulse",
            "IntegerConstant", "IntegerStep"]
+
+
+class CombiTimeTable(Block):
+    """Table look-up with respect to time (MSL Blocks.Sources.CombiTimeTable).
+
+    y[i] = f_i((time - shiftTime)/timeScale) + offset[i], where f_i interpolates column
+    ``columns[i]`` of the table against its first column with ``smoothness``
+    (LinearSegments, ContinuousDerivative (Akima), ConstantSegments,
+    MonotoneContinuousDerivative1/2, ModifiedContinuousDerivative) and ``extrapolation``
+    outside it (HoldLastPoint, LastTwoPoints, Periodic, NoExtrapolation: an error).
+    Rows with equal times are a jump. Outputs t_min, t_max (first/last table time) and
+    t_minScaled, t_maxScaled (the same in simulation time). The table comes from ``table``
+    or, with ``tableOnFile=True``, from ``fileName`` (Modelica text format "#1" with
+    ``double tableName(rows, cols)``, CSV, or a MAT v4 file) and ``tableName``.
+    Every breakpoint is a time event: the active polynomial piece is a discrete-time value
+    (see acausal.lang.lookup), so y and its derivatives are exact on each piece.
+    Difference from MSL: timeScale, offset, startTime and shiftTime are structural (fixed
+    when the model is compiled).
+    """
+
+    tableOnFile = Parameter(False, description="true if table is defined on file")
+    table = Parameter(None, structural=True, description="Table matrix (time = first column)")
+    tableName = Parameter("NoName", description="Table name on file")
+    fileName = Parameter("NoName", description="File where the table is stored")
+    columns = Parameter(None, structural=True,
+                        description="Columns of table to be interpolated (1-based)")
+    smoothness = Parameter("LinearSegments", structural=True,
+                           description="Smoothness of table interpolation")
+    extrapolation = Parameter("LastTwoPoints", structural=True,
+                              description="Extrapolation of data outside the definition range")
+    timeScale = Parameter(1.0, structural=True, description="Time scale of first table column [s]")
+    offset = Parameter(0.0, structural=True, description="Offsets of output signals")
+    startTime = Parameter(0.0, structural=True, description="Output = offset for time < startTime [s]")
+    shiftTime = Parameter(None, structural=True, description="Shift time of first table column "
+                                                             "(default startTime) [s]")
+
+    def build(self):
+        from .tables.interpolation import TimeTable as Interpolation
+        from .tables.table_data import TableFileError, load_table
+        try:
+            data = load_table(table=None if self.tableOnFile else self.table,
+                              fileName=self.fileName if self.tableOnFile else None,
+                              tableName=self.tableName if self.tableOnFile else None,
+                              tableOnFile=self.tableOnFile)
+            interp = Interpolation(data, columns=self.columns, smoothness=self.smoothness,
+                                   extrapolation=self.extrapolation, timeScale=self.timeScale,
+                                   offset=self.offset, startTime=self.startTime,
+                                   shiftTime=self.shiftTime)
+        except (TableFileError, ValueError) as err:
+            raise ParameterError(self, "fileName" if self.tableOnFile else "table",
+                                 str(err)) from None
+        object.__setattr__(self, "_interp", interp)
+        self.nout = Parameter(interp.ncols, structural=True, description="Number of outputs")
+        self.y = RealOutput(shape=interp.ncols, description="Connector of Real output signals")
+        self.t_min = RealOutput(description="Minimum abscissa value defined in table")
+        self.t_max = RealOutput(description="Maximum abscissa value defined in table")
+        self.t_minScaled = RealOutput(description="Scaled minimum abscissa value")
+        self.t_maxScaled = RealOutput(description="Scaled maximum abscissa value")
+
+    def equations(self):
+        it = self._interp
+        return [self.y == time_lookup(it, it.ncols),
+                self.t_min == it.t_min, self.t_max == it.t_max,
+                self.t_minScaled == it.t_minScaled, self.t_maxScaled == it.t_maxScaled]

@@ -34,4 +34,3 @@ class MT_LimPID(Model):
             connect(st.y, pid.u_s)
 
 
-Model = MT_LimPID

@@ -47,4 +47,3 @@ class PID_Controller(Model):
         return [der(self.spring.w_rel) == 0]
 
 
-Model = PID_Controller

@@ -1,105 +1,18 @@
-"""MSL Blocks examples against the MSL 4.0.0 reference results (Dymola, MAP-LIB).
-
-Each model in models/msl is simulated with its experiment settings; every reference signal
-must lie in the tube of ``acausal.result.compare`` with rel = 2e-3, and the independent tool
-``<shared>/tools/compare_results.py REF RES --rel 2e-3`` must accept the result as well.
-The reference folder is found through the ``msl_reference`` fixture of tests/conftest.py
-(or the same lookup written inline: $ACAUSAL_SHARED, else /work/shared; the test is skipped
-when it is absent, unless ACAUSAL_REQUIRE_REFERENCES=1).
-"""
+"""The physics of the MSL Blocks examples beyond the reference comparison (which
+tests/msl/test_msl_references.py does for every example)."""
 from __future__ import annotations
 
-import importlib.util
-import json
 import math
-import os
-import subprocess
-import sys
-from pathlib import Path
 
 import numpy as np
 import pytest
 
-from acausal.result.compare import compare
-from acausal.simulate import simulate
-
-REPO = Path(__file__).resolve().parents[2]
-MODELS = REPO / "models" / "msl"
-REL = 2e-3
+from msl_examples import run_example
 
 
-def _reference_folder(request, name: str) -> Path:
-    try:
-        lookup = request.getfixturevalue("msl_reference")
-    except pytest.FixtureLookupError:
-        lookup = None
-    if lookup is not None:
-        return lookup(name)
-    env = os.environ.get("ACAUSAL_SHARED")
-    root = Path(env) if env else Path("/work/shared")
-    folder = root / "reference" / "msl" / name
-    if not (folder / "reference.csv").is_file():
-        message = f"MSL reference result '{name}' not found in {root}"
-        if os.environ.get("ACAUSAL_REQUIRE_REFERENCES") == "1":
-            pytest.fail(message + " and ACAUSAL_REQUIRE_REFERENCES=1")
-        pytest.skip(message)
-    return folder
-
-
-def _load_model(name: str):
-    spec = importlib.util.spec_from_file_location(f"msl_model_{name}", MODELS / f"{name}.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return getattr(module, name)
-
-
-@pytest.fixture(scope="module")
+@pytest.fixture
 def results():
-    cache = {}
-
-    def get(name):
-        if name not in cache:
-            cache[name] = simulate(_load_model(name))
-        return cache[name]
-    return get
-
-
-@pytest.mark.parametrize("name", ["PID_Controller", "MT_LimPID"])
-def test_experiment_matches_reference_settings(request, name):
-    folder = _reference_folder(request, name)
-    settings = json.loads((folder / "experiment.json").read_text())
-    exp = _load_model(name).experiment
-    assert exp.start_time == pytest.approx(settings["start_time"])
-    assert exp.stop_time == pytest.approx(settings["stop_time"])
-    assert exp.interval == pytest.approx(settings["interval"])
-    assert exp.tolerance == pytest.approx(settings["tolerance"])
-
-
-@pytest.mark.parametrize("name", ["PID_Controller", "MT_LimPID"])
-def test_every_reference_signal_in_the_tube(request, results, name):
-    folder = _reference_folder(request, name)
-    res = results(name)
-    assert res.status == "ok"
-    report = compare(folder / "reference.csv", res, rel=REL)
-    signals = json.loads((folder / "experiment.json").read_text())["signals"]
-    assert sorted(s.name for s in report.signals) == sorted(signals)
-    assert report.passed, str(report)
-
-
-@pytest.mark.parametrize("name", ["PID_Controller", "MT_LimPID"])
-def test_independent_comparison_tool_accepts_result(request, results, tmp_path, name):
-    folder = _reference_folder(request, name)
-    try:
-        tool = request.getfixturevalue("compare_tool")
-    except pytest.FixtureLookupError:
-        tool = folder.parents[2] / "tools" / "compare_results.py"
-        if not tool.is_file():
-            pytest.skip("tools/compare_results.py not found")
-    out = tmp_path / f"{name}.csv"
-    results(name).to_csv(out)
-    run = subprocess.run([sys.executable, str(tool), str(folder / "reference.csv"), str(out),
-                          "--rel", str(REL)], capture_output=True, text=True)
-    assert run.returncode == 0, run.stdout + run.stderr
+    return lambda name: run_example(name)[0]
 
 
 def test_pid_controller_saturates_and_recovers(results):

@@ -1,0 +1,42 @@
+"""The MSL examples we reproduce (models/msl/<Name>.py) and how a test runs one.
+
+``run_example(name, folder)`` runs ``acausal simulate models/msl/<Name>.py --output
+<folder>/<Name>.csv`` through the CLI's own entry point (in-process) and returns the Result
+read back from that CSV; results are cached per test session, since several tests look at the
+same run. ``load_model(name)`` gives the Model class for tests of a model's physics.
+"""
+from __future__ import annotations
+
+import functools
+import importlib.util
+import tempfile
+from pathlib import Path
+
+from acausal.cli import main as cli_main
+from acausal.result import Result
+
+MODELS = Path(__file__).resolve().parents[2] / "models" / "msl"
+_OUT = Path(tempfile.mkdtemp(prefix="acausal-msl-"))
+
+
+def available() -> list[str]:
+    """Names of the example models present in models/msl."""
+    return sorted(p.stem for p in MODELS.glob("*.py") if not p.stem.startswith("_"))
+
+
+def load_model(name: str):
+    """The Model class `name` of models/msl/<name>.py."""
+    spec = importlib.util.spec_from_file_location(f"msl_model_{name}", MODELS / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return getattr(module, name)
+
+
+@functools.lru_cache(maxsize=None)
+def run_example(name: str) -> tuple[Result, Path]:
+    """(result, csv path) of `acausal simulate models/msl/<name>.py --output <csv>`."""
+    csv = _OUT / f"{name}.csv"
+    code = cli_main(["simulate", str(MODELS / f"{name}.py"), "--output", str(csv), "--quiet"])
+    if code != 0:
+        raise AssertionError(f"acausal simulate {name}.py exited with {code}")
+    return Result.read(csv), csv
