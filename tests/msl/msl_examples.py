@@ -40,3 +40,10 @@ def run_example(name: str) -> tuple[Result, Path]:
     if code != 0:
         raise AssertionError(f"acausal simulate {name}.py exited with {code}")
     return Result.read(csv), csv
+
+
+@functools.lru_cache(maxsize=None)
+def simulate_example(name: str) -> Result:
+    """The in-process Result of an example (with its event list, which a CSV does not keep)."""
+    from acausal.simulate import simulate
+    return simulate(load_model(name))

@@ -7,12 +7,12 @@ import math
 import numpy as np
 import pytest
 
-from msl_examples import run_example
+from msl_examples import simulate_example
 
 
 @pytest.fixture
 def results():
-    return lambda name: run_example(name)[0]
+    return simulate_example
 
 
 def test_pid_controller_saturates_and_recovers(results):
