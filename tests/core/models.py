@@ -108,11 +108,12 @@ class BouncingBall(Model):
                 when(self.h < 0, reinit(self.v, -self.e * pre(self.v)))]
 
 
-def ball_impacts(stop_time, h0=BALL_H0, g=BALL_G, e=BALL_E):
-    """Analytic impact times: t1 = sqrt(2 h0 / g), then each flight time multiplied by e."""
+def ball_impacts(stop_time, h0=BALL_H0, g=BALL_G, e=BALL_E, max_count=50):
+    """Analytic impact times: t1 = sqrt(2 h0 / g), then each flight time multiplied by e
+    (at most max_count of them: they accumulate at t1 (1 + e) / (1 - e))."""
     t1 = np.sqrt(2 * h0 / g)
     out, flight = [t1], 2 * t1 * e
-    while out[-1] + flight < stop_time:
+    while out[-1] + flight < stop_time and len(out) < max_count:
         out.append(out[-1] + flight)
         flight *= e
     return np.array(out)

@@ -59,6 +59,25 @@ def test_bouncing_ball_impact_times_precise(ball):
     got = np.array([t for t, _, _ in impacts(res)])
     err = np.abs(got - ball_impacts(2.5))
     assert np.max(err) < 5e-10, err
+    # the located point is on the crossing: h is zero there to round-off, on the far side
+    for t_ev, _ in res.events:
+        h = res["h"][event_rows(res, t_ev)]
+        assert np.all(np.abs(h) < 1e-10), (t_ev, h)
+
+
+@pytest.mark.xfail(strict=True, reason="crossings are only checked at output points "
+                   "(Simulator.run: mismatch() on the output grid): after the 7th bounce "
+                   "the ball's flight (7 ms) is shorter than the output interval (10 ms), "
+                   "h < 0 flips and flips back unseen and the ball falls through the floor")
+def test_short_flights_are_not_missed():
+    """e = 0.5: the flights halve; before t = 1.35 (the impacts accumulate at 1.3546) the
+    shortest one lasts 7 ms, still far from any numerical limit."""
+    res = simulate(BouncingBall, parameters={"e": 0.5}, stop_time=1.35, interval=0.01)
+    ref = ball_impacts(1.35, e=0.5)
+    got = np.array([t for t, _, _ in impacts(res)])
+    assert len(got) == len(ref) == 8, (got, ref)
+    np.testing.assert_allclose(got, ref, rtol=0, atol=1e-8)
+    assert np.min(res["h"]) > -1e-6, np.min(res["h"])
 
 
 OSC_W, OSC_LEVEL = 2.0, 0.5
@@ -133,6 +152,16 @@ def test_crossing_times_precise(counter):
     # the located instants are as accurate as the integrated trajectory (a few 1e-9 at this
     # tolerance: CVODES' global error accumulates over the crossings)
     assert np.max(err) < 2e-8, err
+    # ... and the located points lie on the computed trajectory: x is the level there, to
+    # round-off, on the side the crossing leads to (checked against the trajectory itself,
+    # whose own error is a few 1e-9 at the later crossings)
+    res = counter
+    for t_ev in t_up:
+        x = res["x"][event_rows(res, t_ev)]
+        assert np.all((x - OSC_LEVEL >= 0) & (x - OSC_LEVEL < 1e-10)), (t_ev, x - OSC_LEVEL)
+    for t_ev in t_down:
+        x = res["x"][event_rows(res, t_ev)]
+        assert np.all((x - OSC_LEVEL < 0) & (x - OSC_LEVEL > -1e-10)), (t_ev, x - OSC_LEVEL)
 
 
 class Growth(Model):
