@@ -21,6 +21,18 @@ from ..interfaces import FlangeSupport
 SMALL = 1e-60
 
 
+def _check(record, value, nonnegative=(), positive=()):
+    """MSL's min attributes of a loss record (PRef >= 0, references > 0), checked in
+    validate() so that a machine's own checks (which run first) can name the machine
+    parameter a reference is derived from."""
+    for name in nonnegative:
+        if value(name) < 0:
+            raise ParameterError(record, name, "must be >= 0", value(name))
+    for name in positive:
+        if not value(name) >= SMALL:
+            raise ParameterError(record, name, "must be > 0", value(name))
+
+
 class FrictionParameters(ParameterRecord):
     """Friction losses: PRef [W] >= 0 at the reference speed wRef [rad/s] > 0, friction torque
     proportional to (w/wRef)^power_w (power_w > 0, default 2).
@@ -29,11 +41,10 @@ class FrictionParameters(ParameterRecord):
     wLinear = linear*wRef [rad/s]; tauLinear = tauRef*(wLinear/wRef)^power_w (0 if
     PRef <= 0) [N.m].
     """
-    PRef = Parameter(0.0, unit="W", min=0.0, description="Reference friction losses at wRef")
-    wRef = Parameter(unit="rad/s", min=SMALL,
-                     description="Reference angular velocity that the PRef refer to")
-    power_w = Parameter(2.0, min=SMALL,
-                        description="Exponent of friction torque w.r.t. angular velocity")
+    PRef = Parameter(0.0, unit="W", description="Reference friction losses at wRef")
+    wRef = Parameter(unit="rad/s", description="Reference angular velocity that the PRef "
+                                               "refer to")
+    power_w = Parameter(2.0, description="Exponent of friction torque w.r.t. angular velocity")
 
     def build(self):
         super().build()
@@ -48,6 +59,9 @@ class FrictionParameters(ParameterRecord):
                                          self.power_w), unit="N.m",
               description="Torque corresponding with linear angular velocity range")
 
+    def validate(self, value):
+        _check(self, value, ("PRef",), ("wRef", "power_w"))
+
 
 class CoreParameters(ParameterRecord):
     """Core (eddy current) losses: PRef [W] >= 0 at the inner RMS voltage VRef [V] > 0 and the
@@ -58,12 +72,12 @@ class CoreParameters(ParameterRecord):
     """
     m = IntegerParameter(1, description="Number of phases (1 for DC, 3 for induction "
                                         "machines)")
-    PRef = Parameter(0.0, unit="W", min=0.0,
+    PRef = Parameter(0.0, unit="W",
                      description="Reference core losses at reference inner voltage VRef")
-    VRef = Parameter(unit="V", min=SMALL, description="Reference inner RMS voltage that "
-                                                      "reference core losses PRef refer to")
-    wRef = Parameter(unit="rad/s", min=SMALL, description="Reference angular velocity that "
-                                                          "reference core losses PRef refer to")
+    VRef = Parameter(unit="V", description="Reference inner RMS voltage that reference core "
+                                           "losses PRef refer to")
+    wRef = Parameter(unit="rad/s", description="Reference angular velocity that reference "
+                                               "core losses PRef refer to")
 
     def build(self):
         super().build()
@@ -79,6 +93,7 @@ class CoreParameters(ParameterRecord):
     def validate(self, value):
         if self.m < 1:
             raise ParameterError(self, "m", "must be an integer >= 1", self.m)
+        _check(self, value, ("PRef",), ("VRef", "wRef"))
 
 
 class StrayLoadParameters(ParameterRecord):
@@ -88,20 +103,21 @@ class StrayLoadParameters(ParameterRecord):
 
     Derived (final): tauRef = PRef/wRef (0 if PRef <= 0) [N.m].
     """
-    PRef = Parameter(0.0, unit="W", min=0.0,
-                     description="Reference stray load losses at IRef and wRef")
-    IRef = Parameter(unit="A", min=SMALL, description="Reference RMS current that PRef refers "
-                                                      "to")
-    wRef = Parameter(unit="rad/s", min=SMALL, description="Reference angular velocity that "
-                                                          "PRef refers to")
-    power_w = Parameter(1.0, min=SMALL, description="Exponent of stray load loss torque "
-                                                    "w.r.t. angular velocity")
+    PRef = Parameter(0.0, unit="W", description="Reference stray load losses at IRef and wRef")
+    IRef = Parameter(unit="A", description="Reference RMS current that PRef refers to")
+    wRef = Parameter(unit="rad/s", description="Reference angular velocity that PRef refers "
+                                               "to")
+    power_w = Parameter(1.0, description="Exponent of stray load loss torque w.r.t. angular "
+                                         "velocity")
 
     def build(self):
         super().build()
         final(self, "tauRef", if_else(noEvent(self.PRef <= 0), 0, self.PRef / self.wRef),
               unit="N.m", description="Reference stray load torque at reference angular "
                                       "velocity and reference current")
+
+    def validate(self, value):
+        _check(self, value, ("PRef",), ("IRef", "wRef", "power_w"))
 
 
 class BrushParameters(ParameterRecord):
@@ -122,22 +138,25 @@ class BrushParameters(ParameterRecord):
 class PermanentMagnetLossParameters(ParameterRecord):
     """Permanent magnet losses (MSL record, used by synchronous machines): PRef [W] >= 0 at
     IRef [A] > 0 and wRef [rad/s] > 0, c in [0, 1) the constant part, power_w > 0."""
-    PRef = Parameter(0.0, unit="W", min=0.0, description="Reference permanent magnet losses "
-                                                         "at IRef, wRef")
+    PRef = Parameter(0.0, unit="W", description="Reference permanent magnet losses at IRef, "
+                                                "wRef")
     c = Parameter(0.0, min=0.0, max=1.0, description="Part of permanent magnet losses at "
                                                      "current = 0")
-    IRef = Parameter(unit="A", min=SMALL, description="Reference current")
-    wRef = Parameter(unit="rad/s", min=SMALL, description="Reference angular velocity")
-    power_I = Parameter(2.0, min=SMALL, description="Exponent of permanent magnet loss torque "
-                                                    "w.r.t. current")
-    power_w = Parameter(1.0, min=SMALL, description="Exponent of permanent magnet loss torque "
-                                                    "w.r.t. angular velocity")
+    IRef = Parameter(unit="A", description="Reference current")
+    wRef = Parameter(unit="rad/s", description="Reference angular velocity")
+    power_I = Parameter(2.0, description="Exponent of permanent magnet loss torque w.r.t. "
+                                         "current")
+    power_w = Parameter(1.0, description="Exponent of permanent magnet loss torque w.r.t. "
+                                         "angular velocity")
 
     def build(self):
         super().build()
         final(self, "tauRef", if_else(noEvent(self.PRef <= 0), 0, self.PRef / self.wRef),
               unit="N.m", description="Reference permanent magnet loss torque at reference "
                                       "angular velocity and reference current")
+
+    def validate(self, value):
+        _check(self, value, ("PRef",), ("IRef", "wRef", "power_I", "power_w"))
 
 
 class Friction(FlangeSupport):
