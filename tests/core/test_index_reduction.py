@@ -1,11 +1,15 @@
 """Higher-index models: Pantelides + dummy derivatives against independent references."""
+import casadi as ca
 import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
 
+from acausal import Experiment, Model, Variable, connect, time
 from acausal.compiler.pipeline import compile_model
 from acausal.simulate import simulate
 
+from .components import (Capacitor, ConstantVoltage, Fixed, Ground, Inductor, Mass, Resistor,
+                         SignalVoltage, Spring)
 from .models import (CL_C1, CL_C2, PEND_G, PEND_L, PEND_M, PEND_TH0, RC_R, RC_V,
                      CapacitorLoop, CartesianPendulum, MinimalPendulum, rc_reference)
 
@@ -117,3 +121,121 @@ def test_capacitor_loop_matches_rc_with_summed_capacitance(cap_loop):
     np.testing.assert_allclose(res["c1.i"] + res["c2.i"], res["r.i"], rtol=0, atol=1e-12)
     # the start value c1.v = 0 holds for both capacitors
     assert res["c1.v"][0] == 0.0 and abs(res["c2.v"][0]) < 1e-14
+
+
+# --- more index-2 structures ----------------------------------------------------------------
+class SourceAcrossCapacitor(Model):
+    """A capacitor directly across u = 2 sin(3t): its current is C du/dt (differentiating
+    the source equation, which depends on time)."""
+    experiment = Experiment(stop_time=2.0, interval=0.01, tolerance=1e-8)
+
+    def build(self):
+        self.src = SignalVoltage(lambda s: 2.0 * ca.sin(3.0 * time))
+        self.c = Capacitor(C=0.5)
+        self.r = Resistor(R=2.0)
+        self.g = Ground()
+        connect(self.src.p, self.c.p)
+        connect(self.c.n, self.g.p)
+        connect(self.src.p, self.r.p)
+        connect(self.r.n, self.g.p)
+        connect(self.src.n, self.g.p)
+
+
+def test_capacitor_across_a_source_has_no_state():
+    compiled = compile_model(SourceAcrossCapacitor)
+    assert compiled.reduced.states == []
+    assert "der(c.v)" in compiled.reduced.dummies
+    res = simulate(compiled)
+    t = res.time
+    np.testing.assert_allclose(res["c.i"], 0.5 * 6.0 * np.cos(3.0 * t), rtol=0, atol=1e-13)
+    np.testing.assert_allclose(res["src.i"], -(3.0 * np.cos(3.0 * t) + np.sin(3.0 * t)),
+                               rtol=0, atol=1e-13)
+
+
+L1, L2, RL_R = 0.3, 0.2, 2.0
+
+
+class SeriesInductors(Model):
+    """Two inductors in series (their currents are equal: an inductor cut-set)."""
+    experiment = Experiment(stop_time=2.0, interval=0.01, tolerance=1e-8)
+
+    def build(self):
+        self.src = ConstantVoltage(V=RC_V)
+        self.l1 = Inductor(L=L1, i={"start": 0.0, "fixed": True})
+        self.l2 = Inductor(L=L2)
+        self.r = Resistor(R=RL_R)
+        self.g = Ground()
+        connect(self.src.p, self.l1.p)
+        connect(self.l1.n, self.l2.p)
+        connect(self.l2.n, self.r.p)
+        connect(self.r.n, self.g.p)
+        connect(self.src.n, self.g.p)
+
+
+def test_series_inductors_match_rl_with_summed_inductance():
+    compiled = compile_model(SeriesInductors)
+    assert len(compiled.reduced.states) == 1
+    res = simulate(compiled)
+    tau = (L1 + L2) / RL_R
+    i = RC_V / RL_R * (1 - np.exp(-res.time / tau))
+    for name in ("l1.i", "l2.i", "r.i"):
+        assert np.max(np.abs(res[name] - i)) < 1e-7, name
+    # each inductor takes its share of the voltage: L_k di/dt
+    didt = RC_V / RL_R / tau * np.exp(-res.time / tau)
+    assert np.max(np.abs(res["l1.v"] - L1 * didt)) < 1e-6
+    assert np.max(np.abs(res["l2.v"] - L2 * didt)) < 1e-6
+
+
+class RigidMasses(Model):
+    """Two masses bolted together on one spring: one oscillator of mass m1 + m2."""
+    experiment = Experiment(stop_time=3.0, interval=0.01, tolerance=1e-8)
+
+    def build(self):
+        self.fixed = Fixed()
+        self.spring = Spring(c=20.0)
+        self.m1 = Mass(m=1.5, s={"start": 0.1, "fixed": True}, v={"start": 0.0, "fixed": True})
+        self.m2 = Mass(m=0.5)
+        connect(self.fixed.flange, self.spring.flange_a)
+        connect(self.spring.flange_b, self.m1.flange_a)
+        connect(self.m1.flange_b, self.m2.flange_a)
+
+
+def test_rigidly_connected_masses():
+    compiled = compile_model(RigidMasses)
+    assert len(compiled.reduced.states) == 2
+    assert compiled.reduced.dummies
+    res = simulate(compiled)
+    w = np.sqrt(20.0 / 2.0)
+    x = 0.1 * np.cos(w * res.time)
+    assert np.max(np.abs(res["m1.s"] - x)) < 1e-6
+    np.testing.assert_array_equal(res["m1.s"], res["m2.s"])
+    # the force through the bolt accelerates m2 only
+    assert np.max(np.abs(res["m2.flange_a.f"] - 0.5 * (-w * w * x))) < 1e-5
+
+
+# --- a large swing: the state choice made at the start does not hold throughout ---------------
+TH_BIG = 2.0
+
+
+class SwingingPendulum(CartesianPendulum):
+    """theta0 = 2 rad: |x| > |y| at the start, so y and vy are chosen as states; the swing
+    passes the bottom (x = 0) where x can no longer be computed from y."""
+    x = Variable(start=PEND_L * np.sin(TH_BIG), fixed=True)
+    y = Variable(start=-PEND_L * np.cos(TH_BIG))
+
+
+class SwingingMinimal(MinimalPendulum):
+    theta = Variable(start=TH_BIG, fixed=True)
+
+
+@pytest.mark.xfail(strict=True, reason="no dynamic state selection: dummies are chosen once at "
+                   "the start values (index_reduction._select_columns), here y, vy; at the "
+                   "bottom (x = 0) the index-1 system is singular, x sticks at ~5e-7 and the "
+                   "run ends with status 'ok' and a pendulum frozen at the bottom")
+def test_large_swing_pendulum_matches_minimal_coordinates():
+    res = simulate(SwingingPendulum)
+    ref = simulate(SwingingMinimal)
+    assert res.status == "ok"
+    theta = np.arctan2(res["x"], -res["y"])
+    err = np.max(np.abs(np.unwrap(theta) - ref["theta"]))
+    assert err < 1e-5, err
