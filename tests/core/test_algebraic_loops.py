@@ -1,7 +1,6 @@
 """Algebraic loops: nonlinear ones torn and iterated, linear ones solved in closed form."""
 import casadi as ca
 import numpy as np
-import pytest
 from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
 

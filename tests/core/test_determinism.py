@@ -1,6 +1,5 @@
 """Determinism: the same model gives bit-identical results, in one process and across
 processes with different string-hash seeds (set and dict orders of names differ there)."""
-import hashlib
 import json
 import os
 import subprocess
@@ -10,10 +9,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from acausal.compiler.pipeline import STAGES, compile_model
+from acausal.compiler.pipeline import compile_model
 from acausal.simulate import simulate
 
-from .models import MODELS, BouncingBall, CapacitorLoop, CartesianPendulum
+from .models import BouncingBall, CapacitorLoop, CartesianPendulum
 
 TESTS_DIR = str(Path(__file__).resolve().parents[1])
 
@@ -35,7 +34,7 @@ _CHILD = r"""
 import hashlib, json, sys
 sys.path.insert(0, sys.argv[1])
 from core.models import MODELS
-from acausal.compiler.pipeline import STAGES, compile_model
+from acausal.compiler.pipeline import compile_model
 from acausal.simulate import simulate
 out = {}
 for name in sys.argv[2:]:
