@@ -34,7 +34,7 @@ _CHILD = r"""
 import hashlib, json, sys
 sys.path.insert(0, sys.argv[1])
 from core.models import MODELS
-from acausal.compiler.pipeline import compile_model
+from acausal.compiler.pipeline import STAGES, compile_model
 from acausal.simulate import simulate
 out = {}
 for name in sys.argv[2:]:
