@@ -92,6 +92,56 @@ def unit_axis(component: Component, name: str) -> np.ndarray:
     return v / n
 
 
+# --- zero folding -----------------------------------------------------------------------------
+class ZeroFolding:
+    """Mixin: parameters in ``FOLD_ZEROS`` whose value is exactly zero enter the equations as
+    the constant 0 (other elements stay symbols, changeable without recompiling).
+
+    Geometry and mass data of multi-body parts are full of zeros (r_CM = {0.5, 0, 0},
+    I_21 = 0); as symbols they are structurally non-zero coefficients, and the compiler's
+    tearing may then solve an equation for a variable whose coefficient is numerically zero
+    (a division by zero, see tests/multibody/test_physics.py::test_repro_zero_parameter_pivot).
+    Folding the zeros gives the equations their true structure, as MSL's Evaluate=true does for
+    geometry in Dymola. The values are recorded when the model is compiled (validate); a later
+    change of a folded element (simulate(..., parameters=...)) raises ParameterError, because
+    it needs a recompilation.
+    """
+    FOLD_ZEROS: tuple = ()
+
+    def record_fold_values(self, value):
+        vals = {n: np.asarray(value(n), dtype=float).ravel() for n in self.FOLD_ZEROS}
+        folded = self.__dict__.get("_folded")
+        if folded is None:
+            object.__setattr__(self, "_fold_values", vals)
+            return
+        for name, mask in folded.items():
+            if np.any(mask & (vals[name] != 0)):
+                raise ParameterError(self, name, "an element that was 0 when the model was "
+                                                 "compiled is folded into the equations as a "
+                                                 "constant; compile the model again with the "
+                                                 "new value (e.g. as a modifier)", vals[name])
+
+    def validate(self, value):
+        super().validate(value)
+        self.record_fold_values(value)
+
+    def folded(self, name: str):
+        """Parameter `name` with its zero elements replaced by the constant 0."""
+        import casadi as ca
+        sym = getattr(self, name)
+        vals = self.__dict__.get("_fold_values", {}).get(name)
+        if vals is None:
+            return sym
+        mask = vals == 0
+        folded = self.__dict__.setdefault("_folded", {})
+        folded[name] = mask
+        sx = ca.SX(sym)
+        if sx.numel() == 1:
+            return ca.SX(0) if mask[0] else sx
+        elems = [ca.SX(0) if mask[k] else sx[k] for k in range(sx.numel())]
+        return ca.reshape(ca.vertcat(*elems), sx.shape[0], sx.shape[1])
+
+
 # --- world lookup and cardinality -----------------------------------------------------------
 def find_world(component: Component, required: bool = True):
     """The World that `component` uses (Modelica's ``outer world``).

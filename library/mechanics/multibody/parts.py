@@ -31,8 +31,8 @@ from acausal.library.mechanics import rotational
 
 from . import frames
 from .frames import Quaternions, TransformationMatrices
-from .interfaces import (AxisParameter, Frame_a, Frame_b, PartialTwoFrames, axis_value,
-                         cardinality, find_world, frame_equations, unit_axis)
+from .interfaces import (AxisParameter, Frame_a, Frame_b, PartialTwoFrames, ZeroFolding,
+                         axis_value, cardinality, find_world, frame_equations, unit_axis)
 
 ROTATION_TYPES = ("RotationAxis", "TwoAxesVectors", "PlanarRotationSequence")
 
@@ -89,7 +89,7 @@ class Fixed(Component):
                                       frame_equations(self.frame_b, frames.nullRotation())]
 
 
-class FixedTranslation(PartialTwoFrames):
+class FixedTranslation(ZeroFolding, PartialTwoFrames):
     """Fixed translation of frame_b with respect to frame_a (a massless rod).
 
     frame_b.r_0 = frame_a.r_0 + resolve1(frame_a.R, r);  frame_b.R = frame_a.R;
@@ -116,8 +116,10 @@ class FixedTranslation(PartialTwoFrames):
         super().build()
         branch(self.frame_a.R, self.frame_b.R)
 
+    FOLD_ZEROS = ("r",)
+
     def equations(self):
-        fa, fb, r = self.frame_a, self.frame_b, self.r
+        fa, fb, r = self.frame_a, self.frame_b, self.folded("r")
         if cardinality(fa) == 0 and cardinality(fb) == 0:
             raise ModelError(f"neither frame_a nor frame_b of FixedTranslation "
                              f"'{self.full_name()}' is connected")
@@ -128,7 +130,7 @@ class FixedTranslation(PartialTwoFrames):
             0 == fa.t + fb.t + ca.cross(r, fb.f)]
 
 
-class FixedRotation(PartialTwoFrames):
+class FixedRotation(ZeroFolding, PartialTwoFrames):
     """Fixed translation r [m] followed by a fixed rotation R_rel of frame_b relative to
     frame_a.
 
@@ -188,8 +190,10 @@ class FixedRotation(PartialTwoFrames):
             return frames.from_nxy(self.n_x, self.n_y)
         return frames.axesRotations(self.sequence, self.angles * deg, ca.SX.zeros(3, 1))
 
+    FOLD_ZEROS = ("r",)
+
     def equations(self):
-        fa, fb, r = self.frame_a, self.frame_b, self.r
+        fa, fb, r = self.frame_a, self.frame_b, self.folded("r")
         R_rel = self.R_rel()
         eqs = [fb.r_0 == fa.r_0 + frames.resolve1(fa.R, r)]
         if rooted(fa.R):
@@ -205,7 +209,7 @@ class FixedRotation(PartialTwoFrames):
         return super().equations() + eqs
 
 
-class Body(Component):
+class Body(ZeroFolding, Component):
     """Rigid body with mass, inertia tensor and one frame connector (12 potential states).
 
     Newton-Euler equations about the centre of mass, resolved in frame_a:
@@ -283,14 +287,13 @@ class Body(Component):
                             description="Absolute acceleration of frame_a resolved in world "
                                         "frame (= der(v_0))")
         R_start = self.R_start()
+        # w_0_fixed/z_0_fixed are stated as initial equations (see initial_equations)
         self.w_a = Variable(frames.resolve2(R_start, self.w_0_start), shape=3, unit="rad/s",
-                            fixed=self.w_0_fixed,
                             state_select=("always" if self.useQuaternions else "never")
                             if enforce else "avoid",
                             description="Absolute angular velocity of frame_a resolved in "
                                         "frame_a")
         self.z_a = Variable(frames.resolve2(R_start, self.z_0_start), shape=3, unit="rad/s2",
-                            fixed=self.z_0_fixed,
                             description="Absolute angular acceleration of frame_a resolved in "
                                         "frame_a")
         self.g_0 = Variable(shape=3, unit="m/s2",
@@ -327,14 +330,19 @@ class Body(Component):
             return self.angles_start
         return frames.axesRotationsAngles(self.R_start(), self.sequence_angleStates)
 
+    FOLD_ZEROS = ("m", "r_CM", "I_11", "I_22", "I_33", "I_21", "I_31", "I_32")
+
     @property
     def I(self):
-        """Inertia tensor [kg.m2] about the centre of mass, resolved in frame_a."""
-        return ca.vertcat(ca.horzcat(self.I_11, self.I_21, self.I_31),
-                          ca.horzcat(self.I_21, self.I_22, self.I_32),
-                          ca.horzcat(self.I_31, self.I_32, self.I_33))
+        """Inertia tensor [kg.m2] about the centre of mass, resolved in frame_a (zero elements
+        folded, see ZeroFolding)."""
+        f = self.folded
+        return ca.vertcat(ca.horzcat(f("I_11"), f("I_21"), f("I_31")),
+                          ca.horzcat(f("I_21"), f("I_22"), f("I_32")),
+                          ca.horzcat(f("I_31"), f("I_32"), f("I_33")))
 
     def validate(self, value):
+        super().validate(value)
         _check_sequence(self, "sequence_start", self.sequence_start)
         _check_sequence(self, "sequence_angleStates", self.sequence_angleStates)
         I = np.array([[value("I_11"), value("I_21"), value("I_31")],
@@ -354,7 +362,8 @@ class Body(Component):
             return [Q == Quaternions.nullRotation()] + zero3
         if self.useQuaternions:
             Qn = Q / ca.sqrt(ca.dot(Q, Q))
-            return [frame_equations(frame, frames.from_Q(Qn, frame.R.w)),
+            # frame.R.w is the angular velocity state; T follows from the quaternion
+            return [frame.R.T == Quaternions.to_T(Qn),
                     der(Q) == 0.5 * ca.mtimes(Quaternions.B(Q).T, frame.R.w)] + zero3
         seq = self.sequence_angleStates
         R = frames.axesRotations(seq, phi, phi_d)
@@ -377,12 +386,19 @@ class Body(Component):
                 eqs.append(self.Q == self.Q_start())
             else:
                 eqs.append(self.phi == self.phi_start())
+        # MSL: w_a(fixed=w_0_fixed, start=...), z_a(fixed=z_0_fixed, start=...); written as
+        # initial equations (a start value that is an expression of parameters)
+        R_start = self.R_start()
+        if self.w_0_fixed:
+            eqs.append(self.w_a == frames.resolve2(R_start, self.w_0_start))
+        if self.z_0_fixed:
+            eqs.append(self.z_a == frames.resolve2(R_start, self.z_0_start))
         return super().initial_equations() + eqs
 
     def equations(self):
         fr = self.frame_a
         world = find_world(self)
-        w_a, z_a, r_CM, m = self.w_a, self.z_a, self.r_CM, self.m
+        w_a, z_a, r_CM, m = self.w_a, self.z_a, self.folded("r_CM"), self.folded("m")
         return super().equations() + self.orientation_equations(fr) + [
             self.r_0 == fr.r_0,
             self.g_0 == world.gravityAcceleration(fr.r_0 + frames.resolve1(fr.R, r_CM)),
