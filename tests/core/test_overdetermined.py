@@ -3,10 +3,12 @@
 The record is a test-only planar rotation (cos c, sin s: two potentials, one degree of
 freedom) with equality_constraint(a, b) = sin(angle_a - angle_b); see components.py.
 """
+import casadi as ca
 import numpy as np
 import pytest
 
-from acausal import Model, connect
+from acausal import Component, Model, ModelError, Parameter, Variable, connect
+from acausal.lang import is_root, potential_root
 from acausal.compiler.pipeline import compile_model
 from acausal.simulate import simulate
 
@@ -116,3 +118,70 @@ def test_equality_constraint_may_return_a_list():
     assert len(compiled.flat.graph.cuts) == 1
     res = simulate(compiled, stop_time=0.1)
     np.testing.assert_allclose(res["joint.phi"], A2 - A1, atol=1e-12)
+
+
+def anchor_class(lib):
+    class Anchor(Component):
+        """May become the root (potential_root with a priority). As root it fixes its frame
+        at the angle phi0 and takes the reaction torque; otherwise it reads the angle from
+        its frame and transmits no torque."""
+        phi0 = Parameter(0.0)
+        prio = Parameter(0, structural=True)
+        frame = lib.Frame()
+        ang = Variable()
+
+        def build(self):
+            potential_root(self.frame.R, self.prio)
+
+        def equations(self):
+            R = self.frame.R
+            if is_root(R):
+                object.__setattr__(self, "_root", True)
+                return [R.c == ca.cos(self.phi0), R.s == ca.sin(self.phi0),
+                        self.ang == self.phi0]
+            object.__setattr__(self, "_root", False)
+            return [self.ang == ca.atan2(R.s, R.c), self.frame.tau == 0]
+    return Anchor
+
+
+@pytest.mark.parametrize("prio_a, prio_b", [(2, 1), (1, 2)])
+def test_potential_root_with_the_lowest_priority_becomes_the_root(prio_a, prio_b):
+    lib = rotation_components(Rot2)
+    Anchor = anchor_class(lib)
+
+    class TwoAnchors(Model):
+        def build(self):
+            self.a = Anchor(phi0=0.1, prio=prio_a)
+            self.rot = lib.Rotate(angle=0.5)
+            self.b = Anchor(phi0=0.7, prio=prio_b)
+            connect(self.a.frame, self.rot.frame_a)
+            connect(self.rot.frame_b, self.b.frame)
+
+    compiled = compile_model(TwoAnchors)
+    root = compiled.tree.root
+    res = simulate(compiled, stop_time=0.1)
+    if prio_b < prio_a:
+        assert compiled.flat.graph.roots == ["b.frame.R"]
+        assert root.b._root and not root.a._root
+        assert root.rot._direction == "b->a"
+        np.testing.assert_allclose(res["a.ang"], 0.7 - 0.5, atol=1e-12)
+        np.testing.assert_allclose(res["b.ang"], 0.7, atol=1e-12)
+    else:
+        assert compiled.flat.graph.roots == ["a.frame.R"]
+        assert root.a._root and not root.b._root
+        assert root.rot._direction == "a->b"
+        np.testing.assert_allclose(res["b.ang"], 0.1 + 0.5, atol=1e-12)
+    assert compiled.flat.graph.cuts == []
+
+
+def test_records_without_a_root_are_an_error():
+    lib = rotation_components(Rot2)
+
+    class Rootless(Model):
+        def build(self):
+            self.r1 = lib.Rotate(angle=0.5)
+            self.r2 = lib.Rotate(angle=0.5)
+            connect(self.r1.frame_b, self.r2.frame_a)
+
+    with pytest.raises(ModelError, match=r"without a root.*r1\.frame_b\.R"):
+        compile_model(Rootless)
