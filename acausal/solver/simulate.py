@@ -80,6 +80,11 @@ class Simulator:
                                 for c, to in zip(em.crossings, self.time_only)], dtype=bool)
         self.state_cross = ~self.affine
         self.f_time = ca.Function("time_cross", a, [cross, ca.jacobian(cross, TIME)])
+        # d/dt of the crossing functions along the trajectory (z held), for the dip check
+        xdot = ca.vertcat(*em.xdot) if em.xdot else ca.SX(0, 1)
+        dcross = ca.jtimes(cross, x, xdot) + ca.jacobian(cross, TIME) if self.nx else \
+            ca.jacobian(cross, TIME)
+        self.f_cross_slope = ca.Function("cross_slope", a, [cross, dcross])
         # discrete updates, when-clauses
         self.upd_idx = np.array([k for k, _ in em.discrete_update], dtype=int)
         self.f_upd = ca.Function("discrete", a, [ca.vertcat(*[e for _, e in em.discrete_update])
@@ -105,12 +110,18 @@ class Simulator:
         self.i_lambda = em.d_names.index(HOMOTOPY_LAMBDA.name())
         self.i_initial = em.d_names.index(_INITIAL.name())
         if self.nz:
+            # the Jacobian of the algebraic equations w.r.t. the iteration variables changes
+            # sign where the chosen states stop determining the rest (the selection made at
+            # the start values is singular there)
+            self.f_alg_det = ca.Function("alg_det", a, [ca.det(ca.jacobian(self.dae["alg"], z))
+                                                        if self.nz <= 8 else ca.SX(1)])
             g = ca.Function("g", [z, x, p, d, t], [self.dae["alg"]])
             self.alg_solver = ca.rootfinder("alg_solve", "newton", g,
                                             {"abstol": 1e-12, "max_iter": 50,
                                              "error_on_fail": True})
         self.initializer = Initializer(compiled)
         self.out_names = em.out_names
+        self._maps = {}
 
     # --- helpers --------------------------------------------------------------------------
     def literal(self, g):
@@ -156,6 +167,63 @@ class Simulator:
         lit = np.where(self.strict[:, None], G > 0, G >= 0)
         frozen = d[self.cond_idx][:, None] > 0.5
         return np.any((lit != frozen) & self.state_cross[:, None], axis=0)
+
+    def changed_between(self, t0, x0, z0, X, Z, p, D, T, d):
+        """Output points by which a relation has changed: where its literal value differs
+        from the frozen one, or where, between the previous point and this one, the cubic
+        Hermite interpolant of its crossing function (values and slopes at both ends) dips
+        to the other side and back (a short flight between two output points)."""
+        n = len(T)
+        Xa = np.column_stack([x0, X]) if self.nx else np.zeros((0, n + 1))
+        Za = np.column_stack([z0, Z]) if self.nz else np.zeros((0, n + 1))
+        Ta = np.concatenate([[t0], T])
+        Da = np.column_stack([D[:, :1], D])
+        f = self.f_cross_slope.map(n + 1)
+        G, dG = (np.array(v) for v in f(Xa, Za, np.tile(p[:, None], (1, n + 1)), Da,
+                                        Ta[None, :]))
+        bad = self.mismatch(G[:, 1:], d)
+        h = np.diff(Ta)
+        g0, g1, s0, s1 = G[:, :-1], G[:, 1:], dG[:, :-1] * h, dG[:, 1:] * h
+        # g(u) = a u^3 + b u^2 + c u + g0 on u in [0, 1]; extrema where 3a u^2 + 2b u + c = 0
+        a = 2 * g0 - 2 * g1 + s0 + s1
+        b = -3 * g0 + 3 * g1 - 2 * s0 - s1
+        c = s0
+        disc = np.maximum(b * b - 3 * a * c, 0.0)
+        root = np.sqrt(disc)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            u1 = np.where(a != 0, (-b - root) / (3 * a), np.where(b != 0, -c / (2 * b), -1))
+            u2 = np.where(a != 0, (-b + root) / (3 * a), -1)
+        dip = np.zeros_like(bad)
+        frozen = d[self.cond_idx][:, None] > 0.5
+        for u in (u1, u2):
+            inside = (u > 0) & (u < 1)
+            gu = ((a * u + b) * u + c) * u + g0
+            lit = np.where(self.strict[:, None], gu > 0, gu >= 0)
+            dip |= np.any(inside & (lit != frozen) & self.state_cross[:, None], axis=0)
+        return bad | dip
+
+    def _singular_selection(self, t0, x0, z0, X, Z, p, d, T):
+        """(index of the first output point past a singular state selection, message), or
+        None while the chosen states determine the algebraic variables."""
+        n = len(T)
+        dets = np.array(self.f_alg_det.map(n + 1)(
+            np.column_stack([x0, X]), np.column_stack([z0, Z]), np.tile(p[:, None], (1, n + 1)),
+            np.tile(d[:, None], (1, n + 1)), np.concatenate([[t0], T])[None, :])).ravel()
+        self._det_scale = max(self._det_scale, float(np.max(np.abs(dets))))
+        singular = (np.sign(dets[1:]) != np.sign(dets[:-1])) | \
+            (np.abs(dets[1:]) < 1e-5 * self._det_scale)
+        flips = np.nonzero(singular)[0]
+        if len(flips):
+            k = int(flips[0])
+            t_a = t0 if k == 0 else T[k - 1]
+            return k, (
+                f"the states chosen at the start ({', '.join(self.em.x_names)}) stop "
+                f"determining the algebraic variables ({', '.join(s.name() for s in self.em.z)}) "
+                f"between t = {t_a:.10g} and t = {T[k]:.10g}: the Jacobian of the constraints "
+                f"is singular there. Give other variables state_select='prefer' or 'always' "
+                f"(states that stay independent along the whole motion); dynamic state "
+                f"selection is not implemented yet")
+        return None
 
     def update_lookups(self, d, t):
         """Set the active pieces of the time tables for the interval starting at t."""
@@ -292,6 +360,7 @@ class Simulator:
             return rows_t[-1][-1] if rows_t else None
 
         status, message = "ok", ""
+        self._det_scale = 0.0
         t = t0
         # initialisation: fixed point of discrete values around the continuous solution
         d = self.initial_d(p)
@@ -323,7 +392,7 @@ class Simulator:
                     chunk = pts[c0:c0 + CHUNK]
                     X, Z = self._integrate_safely(t, x, z, p, d, chunk, opts, record_many)
                     D = np.tile(d[:, None], (1, len(chunk)))
-                    bad = self.mismatch(self.crossings(X, Z, p, D, chunk), d) \
+                    bad = self.changed_between(t, x, z, X, Z, p, D, chunk, d) \
                         if np.any(self.state_cross) else np.zeros(len(chunk), dtype=bool)
                     if np.any(bad):
                         k = int(np.argmax(bad))
@@ -333,6 +402,12 @@ class Simulator:
                         state_event = self._locate(t, x, z, p, d, chunk[k], X[:, k],
                                                    Z[:, k], opts)
                         break
+                    singular = self._singular_selection(t, x, z, X, Z, p, d, chunk) \
+                        if self.nz else None
+                    if singular is not None:
+                        k, message = singular
+                        record_many(chunk[:k], X[:, :k], Z[:, :k], d)
+                        raise SimulationError(message)
                     record_many(chunk, X, Z, d)
                     t, x, z = chunk[-1], X[:, -1], Z[:, -1]
                     if progress:
@@ -403,7 +478,10 @@ class Simulator:
         points differ by the integration error, so a round may find none: then the previous
         right end stands)."""
         tol = opts.event_tolerance * max(1.0, abs(t_b))
-        while t_b - t_a > 1e-9 * max(1.0, abs(t_b)):
+        # without states every point is exact; with states, below ~1e-9 the integrator
+        # cannot resolve the bracket any more
+        resolution = 1e-9 * max(1.0, abs(t_b)) if self.nx else tol
+        while t_b - t_a > resolution:
             pts = np.linspace(t_a, t_b, 17)[1:]
             X, Z = self.integrate(t_a, x_a, z_a, p, d, pts, opts)
             D = np.tile(d[:, None], (1, len(pts)))
@@ -444,6 +522,58 @@ class Simulator:
                 t_b = hi
         return t_b, x_b, z_b
 
+    def _output_plan(self):
+        """How each result column is obtained: most are a state, an algebraic variable, a
+        discrete value or a parameter (up to sign), or a copy of another column; only the
+        rest is computed by one CasADi function mapped over the grid."""
+        em = self.em
+        where = {}
+        for k, s in enumerate(em.x):
+            where[s.element_hash()] = ("x", k)
+        for k, s in enumerate(em.z):
+            where[s.element_hash()] = ("z", k)
+        for k, s in enumerate(em.d):
+            where[s.element_hash()] = ("d", k)
+        for k, s in enumerate(em.p):
+            where[s.element_hash()] = ("p", k)
+        plan, computed, seen = [], [], {}
+        for e in em.outputs:
+            e = ca.SX(e)
+            sign, base = 1.0, e
+            if e.is_op(ca.OP_NEG):
+                sign, base = -1.0, e.dep(0)
+            if base.is_constant():
+                plan.append(("c", float(ca.evalf(base)) * sign, 1.0))
+                continue
+            h = base.element_hash()
+            if h in where:
+                plan.append((*where[h], sign))
+            else:
+                if h not in seen:
+                    seen[h] = len(computed)
+                    computed.append(base)
+                plan.append(("f", seen[h], sign))
+        f = ca.Function("computed_outputs", em.args(),
+                        [ca.vertcat(*computed) if computed else ca.SX(0, 1)])
+        return plan, f
+
+    def _output_columns(self, Xm, Zm, Pm, Dm, T):
+        if not hasattr(self, "_plan"):
+            self._plan = self._output_plan()
+        plan, f = self._plan
+        n = len(T)
+        if f.numel_out():
+            if n not in self._maps:        # a map costs ms to build: reuse it for equal grids
+                self._maps[n] = f.map(n)
+            F = np.array(self._maps[n](Xm, Zm, Pm, Dm, np.asarray(T)[None, :]))
+        else:
+            F = np.zeros((0, n))
+        sources = {"x": Xm, "z": Zm, "d": Dm, "p": Pm, "f": F}
+        data = np.empty((n, len(plan)))
+        for j, (kind, k, sign) in enumerate(plan):
+            data[:, j] = k if kind == "c" else sign * sources[kind][k]
+        return data
+
     def _result(self, T, X, Z, D, p, status, message, events):
         T = np.concatenate(T) if T else np.zeros(0)
         n = len(T)
@@ -461,9 +591,7 @@ class Simulator:
                     Zm = np.array(self.alg_solver.map(n)(Zm, Xm, Pm, Dm, np.asarray(T)[None, :]))
                 except RuntimeError:
                     pass
-            f = self.f_out.map(n)
-            data = np.array(f(Xm, Zm, np.tile(p[:, None], (1, n)), Dm,
-                              np.asarray(T)[None, :])).T
+            data = self._output_columns(Xm, Zm, Pm, Dm, T)
         fv = self.compiled.flat.variables
         names = list(self.out_names)
         units = {k: v.unit for k, v in fv.items() if v.unit}

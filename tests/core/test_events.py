@@ -65,10 +65,6 @@ def test_bouncing_ball_impact_times_precise(ball):
         assert np.all(np.abs(h) < 1e-10), (t_ev, h)
 
 
-@pytest.mark.xfail(strict=True, reason="crossings are only checked at output points "
-                   "(Simulator.run: mismatch() on the output grid): after the 7th bounce "
-                   "the ball's flight (7 ms) is shorter than the output interval (10 ms), "
-                   "h < 0 flips and flips back unseen and the ball falls through the floor")
 def test_short_flights_are_not_missed():
     """e = 0.5: the flights halve; before t = 1.35 (the impacts accumulate at 1.3546) the
     shortest one lasts 7 ms, still far from any numerical limit."""

@@ -239,3 +239,15 @@ def test_large_swing_pendulum_matches_minimal_coordinates():
     theta = np.arctan2(res["x"], -res["y"])
     err = np.max(np.abs(np.unwrap(theta) - ref["theta"]))
     assert err < 1e-5, err
+
+
+def test_singular_state_selection_is_reported_not_integrated_through():
+    """Until states are re-selected during a run, a selection that becomes singular stops the
+    run with an error naming the states and the time, and keeps the result up to there."""
+    from acausal.solver.simulate import SimulationError
+    with pytest.raises(SimulationError, match="stop determining") as err:
+        simulate(SwingingPendulum)
+    partial = err.value.result
+    assert partial is not None and partial.status == "failed"
+    # it stops near the bottom, x = 0, where the chosen y, vy no longer determine x
+    assert abs(partial["x"][-1]) < 0.2
