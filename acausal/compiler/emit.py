@@ -104,7 +104,7 @@ class EmittedSystem:
     crossing_text: list[str]
     discrete_update: list[tuple[int, SX]]  # (index in d, expression) in evaluation order
     whens: list[dict]                    # condition, reinits [(x index, expr)], assigns, terminate
-    asserts: list[tuple[SX, str, str]]
+    asserts: list[tuple[SX, str, str, str]]   # condition, message, origin, level
     #: piecewise-polynomial time signals: (source, index of t0 in d, indices of the
     #: coefficients in d per column); see acausal.lang.lookup
     lookups: list = field(default_factory=list)
@@ -232,7 +232,8 @@ def emit(reduced, system: SortedSystem) -> EmittedSystem:
         assigns = [(d_index[s.name()], compose(e, known)) for s, e in w.assignments]
         whens.append(dict(condition=compose(w.condition, known), reinits=reinits,
                           assigns=assigns, terminate=w.terminate, origin=w.origin))
-    asserts = [(compose(a.condition, known), a.message, a.origin) for a in flat.asserts]
+    asserts = [(compose(a.condition, known), a.message, a.origin, a.level)
+               for a in flat.asserts]
     alg_text = [system.equations[i].describe() for i in composed.residual_eq]
     return EmittedSystem(flat.name, x, x_names, xdot, composed.z, composed.residuals, alg_text,
                          p, p_names, p_values, d, d_names, d_kinds, out_names, outputs,

@@ -119,6 +119,8 @@ class Simulator:
             self.alg_solver = ca.rootfinder("alg_solve", "newton", g,
                                             {"abstol": 1e-12, "max_iter": 50,
                                              "error_on_fail": True})
+        self.f_assert = ca.Function("asserts", a, [ca.vertcat(*[c for c, *_ in em.asserts])
+                                                   if em.asserts else ca.SX(0, 1)])
         self.initializer = Initializer(compiled)
         self.out_names = em.out_names
         self._maps = {}
@@ -223,6 +225,25 @@ class Simulator:
                 f"is singular there. Give other variables state_select='prefer' or 'always' "
                 f"(states that stay independent along the whole motion); dynamic state "
                 f"selection is not implemented yet")
+        return None
+
+    def _failed_assert(self, X, Z, p, d, T):
+        """(index of the first output point where an assert(level='error') fails, message);
+        asserts with level 'warning' are reported once in the result's message."""
+        n = len(T)
+        ok = np.array(self.f_assert.map(n)(X, Z, np.tile(p[:, None], (1, n)),
+                                           np.tile(d[:, None], (1, n)),
+                                           np.asarray(T)[None, :])) > 0.5
+        for j, (_, msg, origin, level) in enumerate(self.em.asserts):
+            bad = np.nonzero(~ok[j])[0]
+            if not len(bad):
+                continue
+            k = int(bad[0])
+            text = f"assertion in '{origin or 'the model'}' failed at t = {T[k]:.10g}: {msg}"
+            if level == "error":
+                return k, text
+            if text not in self._warnings:
+                self._warnings.append(text)
         return None
 
     def update_lookups(self, d, t):
@@ -361,6 +382,7 @@ class Simulator:
 
         status, message = "ok", ""
         self._det_scale = 0.0
+        self._warnings = []
         t = t0
         # initialisation: fixed point of discrete values around the continuous solution
         d = self.initial_d(p)
@@ -404,6 +426,8 @@ class Simulator:
                         break
                     singular = self._singular_selection(t, x, z, X, Z, p, d, chunk) \
                         if self.nz else None
+                    if singular is None and self.em.asserts:
+                        singular = self._failed_assert(X, Z, p, d, chunk)
                     if singular is not None:
                         k, message = singular
                         record_many(chunk[:k], X[:, :k], Z[:, :k], d)
@@ -432,6 +456,8 @@ class Simulator:
             result = self._result(rows_t, rows_x, rows_z, rows_d, p, "failed", str(e), events)
             raise SimulationError(str(e), result) from None
         wall = _time.perf_counter() - wall0
+        if self._warnings:
+            message = "; ".join(([message] if message else []) + self._warnings)
         res = self._result(rows_t, rows_x, rows_z, rows_d, p, status, message, events)
         res.wall_time = wall
         return res
