@@ -5,8 +5,9 @@ Each diode is in series with a 1 mOhm resistor across a sine source (10 V, 1 Hz)
 ``Ideal`` (Ron = Goff = Vknee = 0: a perfect switch), ``With_Ron_Goff`` (Ron = Goff = 0.1,
 source offset -9 V: conducting only near the peaks) and ``With_Ron_Goff_Vknee`` (Ron = Goff =
 0.2, Vknee = 5 V). Plot the diode currents over their voltages. Every change of a diode's state
-is a state event. No MSL reference result exists; tests/electrical/test_analog_examples.py
-checks the piecewise linear characteristics exactly.
+is a state event. No MSL reference result exists (hence models/msl_analytic, not
+models/msl); tests/electrical/test_analog_examples.py checks the piecewise linear
+characteristics exactly.
 """
 from acausal import Experiment, Model, connect
 from acausal.library.electrical.analog.basic import Ground, Resistor

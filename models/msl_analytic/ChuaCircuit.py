@@ -5,9 +5,9 @@ Node 1 (C1 = 10, the nonlinear resistor Nr) and node 2 (C2 = 100, the inductor L
 series with Ro = 12.5e-3 to ground) are coupled by the conductor G = 0.565. Nr is Chua's
 piecewise linear resistor (slopes Ga = -0.757576 inside |v| <= Ve = 1, Gb = -0.409091
 outside); every crossing of |v| = Ve is a state event. C1 starts at 4 V, C2 and L at 0: the
-trajectory settles on the double scroll attractor. No MSL reference result exists;
-tests/electrical/test_analog_examples.py checks the characteristic, the equilibria and the
-double scroll.
+trajectory settles on the double scroll attractor. No MSL reference result exists (hence
+models/msl_analytic, not models/msl); tests/electrical/test_analog_examples.py checks the
+characteristic, the energy balance and the double scroll.
 """
 from acausal import Experiment, Model, Parameter, connect, if_else
 from acausal.library.electrical.analog.basic import (Capacitor, Conductor, Ground, Inductor,

@@ -1,5 +1,5 @@
-"""models/msl/CharacteristicIdealDiodes.py and ChuaCircuit.py (MSL Analog examples without a
-reference result) against analytic expectations.
+"""models/msl_analytic/CharacteristicIdealDiodes.py and ChuaCircuit.py (MSL Analog examples
+without a reference result, hence not in models/msl) against analytic expectations.
 
 CharacteristicIdealDiodes: each diode in series with 1 mOhm follows its piecewise linear
 characteristic exactly, and switches where the source voltage crosses the knee.
@@ -19,7 +19,7 @@ import pytest
 from acausal import Experiment, Model, Variable, der, if_else
 from acausal.simulate import simulate
 
-MODELS = Path(__file__).resolve().parents[2] / "models" / "msl"
+MODELS = Path(__file__).resolve().parents[2] / "models" / "msl_analytic"
 
 
 def load_model(name: str):
