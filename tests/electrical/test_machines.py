@@ -207,6 +207,13 @@ def test_losses_cannot_be_switched_on_without_recompiling():
     compiled = compile_model(drive())
     with pytest.raises(ParameterError, match=r"dcpm\.friction\.frictionParameters\.PRef"):
         simulate(compiled, parameters={"dcpm.frictionParameters.PRef": 10.0})
+    # given to the compiler, the value selects the lossy equations
+    with_friction = compile_model(drive(steady=True, stop=0.1),
+                                  overrides={"dcpm.frictionParameters.PRef": 10.0})
+    r0 = simulate(with_friction)
+    w = final(r0, "dcpm.wMechanical")
+    assert final(r0, "dcpm.friction.tau") == pytest.approx(-10.0 / W_NOMINAL *
+                                                          (w / W_NOMINAL) ** 2)
     # the Real loss values of an active loss model can be changed freely
     lossy = compile_model(drive(LOSSY, stop=0.1, steady=True))
     r1 = simulate(lossy, parameters={"dcpm.brushParameters.V": 1.0}, tolerance=1e-8)
