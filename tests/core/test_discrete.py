@@ -109,8 +109,6 @@ class Guarded(Model):
         return [der(self.x) == 1, Assert(self.x < 1.25, "x too large")]
 
 
-@pytest.mark.xfail(strict=True, reason="Assert is flattened and emitted (EmittedSystem.asserts) "
-                   "but the solver never evaluates it: the run ends 'ok' at t = 2 with x = 2")
 def test_violated_assert_stops_the_simulation():
     with pytest.raises(SimulationError) as info:
         simulate(Guarded)

@@ -230,8 +230,8 @@ class SwingingMinimal(MinimalPendulum):
 
 @pytest.mark.xfail(strict=True, reason="no dynamic state selection: dummies are chosen once at "
                    "the start values (index_reduction._select_columns), here y, vy; at the "
-                   "bottom (x = 0) the index-1 system is singular, x sticks at ~5e-7 and the "
-                   "run ends with status 'ok' and a pendulum frozen at the bottom")
+                   "bottom (x = 0) their constraint Jacobian is singular and the run stops "
+                   "with a SimulationError at t = 0.75")
 def test_large_swing_pendulum_matches_minimal_coordinates():
     res = simulate(SwingingPendulum)
     ref = simulate(SwingingMinimal)
