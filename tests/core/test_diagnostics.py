@@ -1,5 +1,11 @@
 """Errors a user meets: structurally singular models, bad parameters, a failing solver."""
+import contextlib
+import io
+import os
 import re
+import sys
+import tempfile
+import time as time_module
 
 import casadi as ca
 import numpy as np
@@ -234,10 +240,42 @@ class BlowUp(Model):
         return [der(self.x) == self.x ** 2]
 
 
-def test_failing_simulation_keeps_the_partial_result():
-    with pytest.raises(SimulationError) as info:
-        simulate(BlowUp)
-    err = info.value
+@contextlib.contextmanager
+def captured_output():
+    """Capture what a run prints: SUNDIALS writes to file descriptors 1 and 2 directly,
+    CasADi's warnings go through Python's sys.stdout / sys.stderr."""
+    sys.stdout.flush()
+    sys.stderr.flush()
+    saved = {fd: os.dup(fd) for fd in (1, 2)}
+    py_out, py_err = io.StringIO(), io.StringIO()
+    out = {}
+    with tempfile.TemporaryFile(mode="w+b") as tmp:
+        for fd in (1, 2):
+            os.dup2(tmp.fileno(), fd)
+        try:
+            with contextlib.redirect_stdout(py_out), contextlib.redirect_stderr(py_err):
+                yield out
+        finally:
+            for fd in (1, 2):
+                os.dup2(saved[fd], fd)
+                os.close(saved[fd])
+            tmp.seek(0)
+            out["text"] = tmp.read().decode(errors="replace") + py_out.getvalue() + \
+                py_err.getvalue()
+
+
+@pytest.fixture(scope="module")
+def blow_up():
+    """Run the failing model once: (SimulationError, what it printed, CPU seconds)."""
+    t0 = time_module.process_time()
+    with captured_output() as cap:
+        with pytest.raises(SimulationError) as info:
+            simulate(BlowUp)
+    return info.value, cap["text"], time_module.process_time() - t0
+
+
+def test_failing_simulation_keeps_the_partial_result(blow_up):
+    err, _, _ = blow_up
     res = err.result
     assert res is not None
     assert res.status == "failed"
@@ -251,3 +289,14 @@ def test_failing_simulation_keeps_the_partial_result():
     times = [float(m) for m in re.findall(r"t = ([0-9.eE+-]+)", str(err))]
     assert any(0.98 <= t <= 1.0 + 1e-9 for t in times), str(err)
     assert res.message == str(err)
+
+
+@pytest.mark.xfail(strict=True, reason="Simulator._integrate_safely re-runs the failing "
+                   "integration while bisecting the chunk; every run takes max_num_steps "
+                   "(100000) CVODES steps with Inf derivatives, each printing a CasADi "
+                   "'Inf detected' warning: ~280k printed lines and several CPU seconds")
+def test_failing_simulation_fails_fast_and_quietly(blow_up):
+    _, printed, cpu = blow_up
+    lines = printed.count("\n")
+    assert lines < 1000, f"{lines} lines printed"
+    assert cpu < 2.0, cpu
