@@ -145,7 +145,7 @@ def reduce_index(am: AliasModel, start_values: dict[str, float] | None = None) -
     inc = [list(r) for r in incidence(residuals, var_syms)]
 
     def eq_incidence(r):
-        return incidence([r], var_syms)[0]
+        return sorted(var_index[v.name()] for v in ca.symvar(r) if v.name() in var_index)
 
     assign: list[int | None] = [None] * len(var_syms)
     sys.setrecursionlimit(max(10000, 4 * len(var_syms) + 1000))
@@ -176,10 +176,11 @@ def reduce_index(am: AliasModel, start_values: dict[str, float] | None = None) -
             for j in sorted(cvar):
                 add_derivative(j)
             assign.extend([None] * (len(var_syms) - len(assign)))
-            dfrom = [var_syms[j] for j in range(len(var_syms)) if A[j] is not None]
-            dto = [var_syms[A[j]] for j in range(len(var_syms)) if A[j] is not None]
             for l in sorted(ceq):
-                r = differentiate(residuals[l], dfrom, dto)
+                used = [var_index[v.name()] for v in ca.symvar(residuals[l])
+                        if v.name() in var_index and A[var_index[v.name()]] is not None]
+                r = differentiate(residuals[l], [var_syms[j] for j in used],
+                                  [var_syms[A[j]] for j in used])
                 n = len(residuals)
                 residuals.append(r)
                 origin.append(origin[l])
@@ -303,29 +304,48 @@ def _jacobian_at(table, rows, cols, point):
 
 
 def _select_columns(J, pref, m):
-    """Choose m columns of J (rows m) that are non-singular, by preference, then pivot size."""
+    """Choose m columns of J (m rows) forming a non-singular block.
+
+    The rows and columns split into independent groups (connected components of the
+    non-zero pattern: one per mechanism or drive train, typically); in each group, columns
+    are taken by preference class (lowest first) and within a class by QR with column
+    pivoting (largest pivots first)."""
+    import scipy.sparse
+    import scipy.sparse.csgraph
+    rows, cols = J.shape
+    nz = np.abs(J) > 0
+    graph = scipy.sparse.bmat([[None, scipy.sparse.csr_matrix(nz)],
+                               [scipy.sparse.csr_matrix(nz.T), None]])
+    n_comp, label = scipy.sparse.csgraph.connected_components(graph, directed=False)
+    chosen = []
+    for c in range(n_comp):
+        r_idx = np.nonzero(label[:rows] == c)[0]
+        c_idx = np.nonzero(label[rows:] == c)[0]
+        if not len(r_idx):
+            continue
+        sub = _select_in_group(J[np.ix_(r_idx, c_idx)], [pref[k] for k in c_idx], len(r_idx))
+        if sub is None:
+            return None
+        chosen += [int(c_idx[k]) for k in sub]
+    return chosen if len(chosen) == m else None
+
+
+def _select_in_group(J, pref, m):
+    import scipy.linalg
     chosen = []
     basis = np.zeros((J.shape[0], 0))
     scale = max(1.0, float(np.max(np.abs(J)))) if J.size else 1.0
     for level in sorted(set(pref)):
-        cand = [c for c in range(J.shape[1]) if pref[c] == level]
-        while cand and len(chosen) < m:
-            best, best_norm = None, 0.0
-            for c in cand:
-                col = J[:, c]
-                if basis.shape[1]:
-                    col = col - basis @ (basis.T @ col)
-                nrm = float(np.linalg.norm(col))
-                if nrm > best_norm * (1 + 1e-12):
-                    best, best_norm = c, nrm
-            if best is None or best_norm <= 1e-10 * scale:
-                break
-            col = J[:, best]
-            if basis.shape[1]:
-                col = col - basis @ (basis.T @ col)
-            basis = np.hstack([basis, (col / np.linalg.norm(col))[:, None]])
-            chosen.append(best)
-            cand.remove(best)
         if len(chosen) == m:
-            return chosen
+            break
+        cand = [c for c in range(J.shape[1]) if pref[c] == level]
+        M = J[:, cand]
+        if basis.shape[1]:
+            M = M - basis @ (basis.T @ M)
+        Q, R, piv = scipy.linalg.qr(M, mode="economic", pivoting=True)
+        diag = np.abs(np.diag(R)) if R.size else np.zeros(0)
+        rank = int(np.sum(diag > 1e-10 * scale))
+        take = min(rank, m - len(chosen))
+        chosen += [cand[k] for k in piv[:take]]
+        basis = np.hstack([basis, Q[:, :take]])
     return chosen if len(chosen) == m else None
