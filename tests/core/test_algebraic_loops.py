@@ -151,3 +151,45 @@ def test_linear_loop_is_solved_in_closed_form():
     assert np.max(np.abs(res["r4.v"] - vc)) < 1e-13
     assert np.max(np.abs(res["r5.i"] - (vb - vc) / 5)) < 1e-13
     np.testing.assert_allclose(res["src.i"], -(res["r1.i"] + res["r2.i"]), rtol=0, atol=1e-13)
+
+
+def test_cvodes_is_refused_for_a_dae_and_idas_agrees_on_an_ode():
+    from acausal import ModelError
+    from .models import RCCircuit, rc_reference
+
+    compiled = compile_model(DiodeCapacitor)
+    try:
+        simulate(compiled, solver="cvodes")
+    except ModelError as err:
+        assert "r.v" in str(err) and "idas" in str(err)
+    else:
+        raise AssertionError("CVODES accepted a DAE with algebraic iteration variables")
+    # IDAS on an ODE gives the closed form as well
+    res = simulate(RCCircuit, solver="idas")
+    assert np.max(np.abs(res["c.v"] - rc_reference(res.time))) < 2e-5
+
+
+class CoupledImplicit(Model):
+    """x + exp(y) = 2 + sin(t), y + x^3 = 1: a two-equation nonlinear block."""
+    experiment = Experiment(stop_time=2.0, interval=0.05, tolerance=1e-8)
+    x = Variable(start=0.0)
+    y = Variable(start=0.0)
+
+    def equations(self):
+        return [self.x + ca.exp(self.y) == 2 + ca.sin(time), self.y + self.x ** 3 == 1]
+
+
+def test_two_equation_nonlinear_block():
+    compiled = compile_model(CoupledImplicit)
+    (block,) = compiled.sorted.torn_blocks
+    assert block.size == 2 and len(block.tear) == 1
+    res = simulate(compiled)
+    x, y = res["x"], res["y"]
+    # residuals at every point, and the root of x + exp(1 - x^3) = u(t) on the branch the
+    # start point picks (the only one in [1.5, 3.5], where the left side increases; x = 1 is
+    # another root at t = 0)
+    np.testing.assert_allclose(x + np.exp(y), 2 + np.sin(res.time), rtol=0, atol=1e-11)
+    np.testing.assert_allclose(y + x ** 3, 1.0, rtol=0, atol=1e-11)
+    ref = np.array([brentq(lambda v: v + np.exp(1 - v ** 3) - 2 - np.sin(t), 1.5, 3.5,
+                           xtol=1e-15) for t in res.time])
+    np.testing.assert_allclose(x, ref, rtol=0, atol=1e-10)
