@@ -326,11 +326,12 @@ def test_lossy_start_up_from_rest():
 
 # --- reproducer of a solver problem -------------------------------------------------------
 IDAS_RESTART_BUG = (
-    "solver (Simulator._integrator_options: IDAS with calc_ic=False): after an event IDAS "
-    "restarts from the new state with inconsistent (stale) derivatives; when a derivative "
-    "jumps (der(x) 0 -> 7.5e4 at a time event) the error test fails repeatedly at tight "
-    "tolerances (IDA_ERR_FAIL). Met with DCPM_CurrentControlled while its loss-free loss "
-    "models were still a DAE; calc_ic=True (consistent restart) fixes it")
+    "solver (Simulator._integrator_options: IDAS with calc_ic=False): at the start and after "
+    "every event IDAS begins from derivatives that are not consistent with the state (it does "
+    "not compute them); when a derivative is large or jumps (der(x) 0 -> 7.5e4 at a time "
+    "event) the error test fails repeatedly at tight tolerances (IDA_ERR_FAIL). Met with "
+    "DCPM_CurrentControlled while its loss-free loss models were still a DAE and with the "
+    "lossy DC machine; calc_ic=True (a consistent start) fixes both")
 
 
 @pytest.mark.xfail(reason=IDAS_RESTART_BUG, strict=True)
