@@ -1,0 +1,107 @@
+/* acausal FMU runtime: the interface between the generated model (model.c, written by
+ * acausal.fmu from a compiled model) and the hand-written runtime (acm_*.c).
+ *
+ * The model is a set of CasADi-generated functions of
+ *   x  states, z  algebraic iteration variables, p  parameters (all, dependent ones
+ *   included), d  discrete-time values (event conditions, discrete variables, pre()
+ *   values, inputs, homotopy lambda, initial()), t  time
+ * plus tables (sizes, names, value references, event and when-clause data).
+ */
+#ifndef ACM_MODEL_H
+#define ACM_MODEL_H
+
+typedef long long acm_int;
+typedef int (*acm_fn)(const double **arg, double **res, acm_int *iw, double *w, int mem);
+typedef int (*acm_fn_work)(acm_int *sz_arg, acm_int *sz_res, acm_int *sz_iw, acm_int *sz_w);
+
+/* generated functions; running functions take (x, z, p, d, t) */
+enum {
+    ACM_F_ODE,      /* der(x) */
+    ACM_F_ALG,      /* residuals of the torn loops, 0 = alg */
+    ACM_F_ALGZ,     /* d alg / d z, dense nz x nz, column major */
+    ACM_F_OUT,      /* values of every exposed model variable */
+    ACM_F_CROSS,    /* crossing (zero) functions of the event conditions */
+    ACM_F_TCROSS,   /* [crossings; d crossings / d t] */
+    ACM_F_UPD,      /* discrete equations (values for d[upd_d]) */
+    ACM_F_WHENC,    /* when-clause conditions */
+    ACM_F_WHENV,    /* reinit and assignment values of all when-clauses */
+    ACM_F_PRE,      /* values of the variables behind pre() entries */
+    ACM_F_JAC,      /* [d ode/d x (nx*nx), d ode/d z (nx*nz), d alg/d x (nz*nx)], dense */
+    ACM_F_ASSERT,   /* assert conditions (> 0.5 holds) */
+    ACM_F_INIRES,   /* initial system residuals of (zi, p, d, t, s) */
+    ACM_F_INIJAC,   /* their Jacobian in zi, dense */
+    ACM_F_INIPT,    /* (x, z) at the initial point */
+    ACM_F_INIGUESS, /* start values of zi from (p, s) */
+    ACM_F_INIRED,   /* redundant initial equations (must be 0 at the solution) */
+    ACM_F_PBIND,    /* all parameters from the independent ones */
+    ACM_F_GUARD,    /* parameter checks (min, max, nonzero, validate()) */
+    ACM_NFN
+};
+
+enum { ACM_D_CONDITION = 0, ACM_D_DISCRETE = 1, ACM_D_PRE = 2, ACM_D_INPUT = 3,
+       ACM_D_SPECIAL = 4 };
+
+/* what a value reference designates */
+enum { ACM_VK_TIME = 0, ACM_VK_PARAM = 1, ACM_VK_CPARAM = 2, ACM_VK_VAR = 3,
+       ACM_VK_EVIND = 4, ACM_VK_CONST = 5 };
+enum { ACM_T_REAL = 0, ACM_T_BOOL = 1, ACM_T_INT = 2 };
+
+typedef struct {
+    const char *name;           /* model identifier */
+    const char *token;          /* GUID / instantiation token */
+    int nx, nz, np, npi, nd, nout, ncross, nupd, nwhen, nwhenv, npre, nzi, nred, nguard,
+        nassert, nstart, nvr, nev, ncond;
+    const acm_fn *fn;
+    const acm_fn_work *fn_work;
+    /* parameters */
+    const double *pi_default;   /* npi */
+    const int *pi_tunable;      /* npi */
+    const int *pi_p;            /* npi: index in p */
+    const char *const *p_name;  /* np */
+    /* states */
+    const double *x_nominal;    /* nx */
+    const char *const *x_name;  /* nx */
+    const char *const *z_name;  /* nz */
+    /* crossings */
+    const int *cross_strict;    /* ncross */
+    const int *cross_affine;    /* ncross: relation of time (and parameters) only, affine */
+    const int *ev_cross;        /* nev: event indicator -> crossing */
+    const char *const *cross_text;
+    /* discrete values */
+    const int *d_kind;          /* nd */
+    const double *d_start;      /* nd: start value (used unless d_start_idx >= 0) */
+    const int *d_start_idx;     /* nd: index in the start vector, or -1 */
+    int d_lambda, d_initial;
+    const int *cond_d;          /* ncond: d index of each condition (crossing k <-> cond k) */
+    const int *upd_d;           /* nupd */
+    const int *pre_d;           /* npre */
+    /* when-clauses */
+    const int *when_off;        /* nwhen+1: offsets into the value vector of ACM_F_WHENV */
+    const int *when_nreinit;    /* nwhen */
+    const int *when_target;     /* nwhenv: x index (reinit) or d index (assignment) */
+    const int *when_initial;    /* nwhen: condition depends on initial() */
+    const char *const *when_terminate; /* nwhen: message or NULL */
+    const char *const *when_origin;
+    /* initialisation */
+    int uses_homotopy;
+    const char *const *ini_res_text; /* nzi */
+    const char *const *ini_red_text; /* nred */
+    const char *const *ini_z_name;   /* nzi */
+    const char *const *alg_text;     /* nz */
+    const char *const *guard_text;   /* nguard */
+    const double *guard_expect;      /* nguard: 1 or 0 */
+    const char *const *assert_text;  /* nassert */
+    const double *start_default;     /* nstart */
+    /* value references 0..nvr-1 */
+    const int *vr_kind;
+    const int *vr_index;        /* index in p_i, p, out, event indicators */
+    const int *vr_type;
+    const int *vr_input_d;      /* d index of a top-level input, or -1 */
+    const int *vr_start;        /* index in the start vector (settable start), or -1 */
+    const char *const *vr_name;
+    double default_tolerance;
+} acm_model_t;
+
+extern const acm_model_t acm_model;
+
+#endif
