@@ -43,10 +43,10 @@ import numpy as np
 from .geometry import POSE_AXES, PRESCRIBED_WORKSPACE, SP7Geometry, Workspace
 
 __all__ = [
-    "DEFAULT_GEOMETRY", "ASSEMBLY_BRANCH", "SINGULARITY_THRESHOLD", "WorkspaceError", "UnreachablePoseError",
-    "SingularityError", "ForwardKinematicsError", "rotation_matrix", "euler_rate_matrix",
-    "split_yaw", "platform_points", "crank_tips", "leg_elevations", "inverse_kinematics",
-    "constraints", "constraint_jacobians", "forward_kinematics",
+    "DEFAULT_GEOMETRY", "ASSEMBLY_BRANCH", "SINGULARITY_THRESHOLD", "WorkspaceError",
+    "UnreachablePoseError", "SingularityError", "ForwardKinematicsError", "rotation_matrix",
+    "euler_rate_matrix", "split_yaw", "platform_points", "crank_tips", "leg_elevations",
+    "inverse_kinematics", "constraints", "constraint_jacobians", "forward_kinematics",
     "forward_kinematics_trajectory", "jacobian", "joint_torques", "condition_number",
     "check_workspace", "check_singularity",
 ]
@@ -374,10 +374,11 @@ def condition_number(pose, geometry: SP7Geometry = DEFAULT_GEOMETRY,
 
     The matrix is J_q^-1 J_X(twist) S, S = diag(1, 1, 1, 1/R, 1/R, 1/R): each rod's
     constraint row [u_i, r_i x u_i] divided by its own dPhi_i/dq_i (so the rows are, up to
-    sign, the joint rates per unit platform rate), rotations scaled by the housing radius R to compare them
-    with translations (omega R in m/s). It grows without bound at both kinds of singularity:
-    rods whose lines lose independence (J_X singular, the platform moves with locked joints)
-    and legs fully stretched or folded (dPhi_i/dq_i = 0). 2-norm condition number.
+    sign, the joint rates per unit platform rate), rotations scaled by the housing radius R
+    to compare them with translations (omega R in m/s). It grows without bound at both kinds
+    of singularity: rods whose lines lose independence (J_X singular, the platform moves with
+    locked joints) and legs fully stretched or folded (dPhi_i/dq_i = 0). 2-norm condition
+    number.
     """
     poses = np.asarray(pose, dtype=float)
     q = inverse_kinematics(poses, geometry, branch)

@@ -118,9 +118,9 @@ def flagged_signal(t, head=3.0, tail=40.0, noise=0.0, seed=0):
 def test_find_flags_first_minimum_and_last_maximum():
     t = np.arange(0, 45, 1 / 120)
     flags = find_flags(t, flagged_signal(t), prominence=0.5)
-    assert flags.head == pytest.approx(3.0, abs=1e-4) and flags.tail == pytest.approx(40.0, abs=1e-4)
+    assert flags == pytest.approx((3.0, 40.0), abs=1e-4)
     noisy = find_flags(t, flagged_signal(t, noise=0.05), prominence=0.5, sigma=0.1)
-    assert noisy.head == pytest.approx(3.0, abs=0.01) and noisy.tail == pytest.approx(40.0, abs=0.01)
+    assert noisy == pytest.approx((3.0, 40.0), abs=0.01)
     # between sample points: the parabola refines the time
     t60 = np.arange(0, 45, 1 / 60)
     shifted = find_flags(t60, flagged_signal(t60, head=3.004, tail=40.007), prominence=0.5)

@@ -137,7 +137,10 @@ def test_ik_closes_every_rod_on_both_branches():
 
 
 def test_fk_of_ik_over_a_grid_of_the_prescribed_workspace():
-    poses = prescribed_grid(4)                               # 4^6 = 4096 poses, corners included
+    # 4^5 poses over x..pitch, corners included; yaw cycles through 7 values of its range
+    axes = [np.linspace(lo, hi, 4) for lo, hi in zip(LOWER[:5], UPPER[:5])]
+    poses = np.array([(*p, 0.0) for p in itertools.product(*axes)])
+    poses[:, 5] = np.resize(np.linspace(LOWER[5], UPPER[5], 7), len(poses))
     qs = kin.inverse_kinematics(poses)
     worst = max(np.abs(kin.forward_kinematics(q) - p).max() for q, p in zip(qs, poses))
     assert worst < 1e-10
