@@ -14,6 +14,7 @@ import casadi as ca
 
 from ..lang.component import ModelError
 from ..lang.expressions import SX
+from .errors import StructuralError
 from .flatten import FlatEquation, FlatModel, FlatVariable
 
 _SELECT_RANK = {"never": 0, "avoid": 1, "default": 2, "prefer": 3, "always": 4}
@@ -42,6 +43,8 @@ class AliasModel:
     equations: list[FlatEquation]
     initial_equations: list[FlatEquation]
     aliases: dict[str, Alias]
+    #: variable -> the equation that fixed its alias class to a constant
+    fixed_by: dict = None
 
     def __str__(self):
         lines = [f"after alias elimination: {len(self.variables)} variables, "
@@ -118,6 +121,7 @@ def eliminate_aliases(flat: FlatModel) -> AliasModel:
         return x, s
 
     top_inputs = set(flat.inputs)
+    fixed_eq: dict[str, FlatEquation] = {}   # representative -> equation that fixed it
     keep = []
     for eq in flat.equations:
         m = _match_alias(eq.residual, is_var, is_param)
@@ -134,13 +138,16 @@ def eliminate_aliases(flat: FlatModel) -> AliasModel:
             val = value / sa if not isinstance(value, SX) else value * (1.0 / sa)
             if ra in constant:
                 old = constant[ra]
+                first = fixed_eq[ra]
                 if not isinstance(old, SX) and not isinstance(val, SX) and abs(old - val) > \
                         1e-12 * max(1.0, abs(old)):
-                    raise ModelError(f"inconsistent equations: {eq.describe()} sets {a} to "
-                                     f"{value}, but other equations make it {old * sa}")
+                    raise StructuralError(
+                        f"the model is over-determined: {eq.describe()} sets {a} to {value:g}, "
+                        f"but {first.describe()} already makes it {old * sa:g}", [eq, first])
                 keep.append(eq)   # redundant: let the structural check report it
                 continue
             constant[ra] = val
+            fixed_eq[ra] = eq
             continue
         ra, sa = find(a)
         rb, sb = find(b)
@@ -150,6 +157,8 @@ def eliminate_aliases(flat: FlatModel) -> AliasModel:
         # a = value*b -> sa*ra = value*sb*rb -> ra = (value*sb/sa) rb
         parent[ra] = (rb, value * sb / sa)
         if ra in constant:
+            if rb not in constant:
+                fixed_eq[rb] = fixed_eq[ra]
             c = constant.pop(ra)
             f = value * sb / sa
             cb = c * (1.0 / f) if isinstance(c, SX) else c / f
@@ -214,6 +223,11 @@ def eliminate_aliases(flat: FlatModel) -> AliasModel:
             return exprs
         return ca.substitute(exprs, subst_from, subst_to)
 
+    fixed_by = {}
+    for r, members in classes.items():
+        if r in constant and r in fixed_eq:
+            for x, _ in members:
+                fixed_by[x] = fixed_eq[r]
     kept_res = subst([e.residual for e in keep])
     init_res = subst([e.residual for e in flat.initial_equations])
     equations = []
@@ -222,10 +236,15 @@ def eliminate_aliases(flat: FlatModel) -> AliasModel:
         if r.is_zero():
             continue
         if r.is_constant():
-            raise ModelError(f"the equation {e.describe()} reduces to {float(ca.evalf(r)):g} = 0 "
-                             f"after connections and aliases are resolved: it contradicts "
-                             f"other equations")
-        equations.append(FlatEquation(r, e.origin, e.text, e.kind))
+            culprits = [fixed_by[v.name()] for v in ca.symvar(e.residual)
+                        if v.name() in fixed_by]
+            raise StructuralError(
+                f"the model is over-determined: the equation {e.describe()} reduces to "
+                f"{float(ca.evalf(r)):g} = 0 once connections and aliases are resolved; it "
+                f"contradicts:\n" + "\n".join(f"  - {c.describe()}" for c in culprits),
+                [e] + culprits)
+        gone = tuple(v.name() for v in ca.symvar(e.residual) if v.name() in fixed_by)
+        equations.append(FlatEquation(r, e.origin, e.text, e.kind, gone))
     initial_equations = [FlatEquation(r, e.origin, e.text, e.kind)
                          for e, r in zip(flat.initial_equations, init_res) if not r.is_zero()]
     # conditions, when-clauses and asserts refer to the representatives too
@@ -237,7 +256,7 @@ def eliminate_aliases(flat: FlatModel) -> AliasModel:
         w.assignments = [(s, subst([v])[0]) for s, v in w.assignments]
     for a in flat.asserts:
         a.condition = subst([a.condition])[0]
-    return AliasModel(flat, new_vars, equations, initial_equations, aliases)
+    return AliasModel(flat, new_vars, equations, initial_equations, aliases, fixed_by)
 
 
 def _resolve_target(sym, aliases, table):

@@ -54,6 +54,8 @@ class FlatEquation:
     origin: str             # component full name, or 'connect(a, b)'
     text: str
     kind: str = "component"  # component, binding, connection, flow-zero, loop-residue
+    #: variables this equation had that alias elimination replaced by constants
+    eliminated: tuple = ()
 
     def describe(self) -> str:
         where = f"{self.origin}" if self.origin else "the model"

@@ -16,17 +16,8 @@ from dataclasses import dataclass
 import casadi as ca
 import networkx as nx
 
-from ..lang.component import ModelError
 from .alias import AliasModel
-
-
-class StructuralError(ModelError):
-    """The model has too many or too few equations (or a structurally singular part)."""
-
-    def __init__(self, message, over=(), under=()):
-        super().__init__(message)
-        self.over_determined = list(over)
-        self.under_determined = list(under)
+from .errors import StructuralError  # noqa: F401  (re-exported: raised by this stage)
 
 
 def incidence(residuals: list, syms: list) -> list[list[int]]:
@@ -147,8 +138,14 @@ def check_structure(am: AliasModel) -> StructureReport:
     n_eq, n_var = len(eqs), len(cont)
     for i, js in enumerate(inc):
         if not js:
-            raise StructuralError(f"the equation {eqs[i].describe()} contains no unknown: it is "
-                                  f"either redundant or contradicts the others")
+            fixed = [am.fixed_by[v] for v in eqs[i].eliminated if v in am.fixed_by]
+            lines = [f"the model is over-determined: the equation {eqs[i].describe()} contains "
+                     f"no unknown (it is redundant or contradicts the others)"]
+            if fixed:
+                lines.append("its variables are already fixed by:")
+                lines += [f"  - {v}: {e.describe()}" for v, e in
+                          zip([v for v in eqs[i].eliminated if v in am.fixed_by], fixed)]
+            raise StructuralError("\n".join(lines), [eqs[i]] + fixed)
     match = max_matching(n_eq, n_var, inc)
     if len(match) == n_eq == n_var:
         return StructureReport(n_eq, n_var, len(disc))

@@ -113,8 +113,10 @@ class Simulator:
             # the Jacobian of the algebraic equations w.r.t. the iteration variables changes
             # sign where the chosen states stop determining the rest (the selection made at
             # the start values is singular there)
-            self.f_alg_det = ca.Function("alg_det", a, [ca.det(ca.jacobian(self.dae["alg"], z))
-                                                        if self.nz <= 8 else ca.SX(1)])
+            Jz = ca.jacobian(self.dae["alg"], z)
+            self.f_alg_det = ca.Function("alg_det", a, [ca.det(Jz) if self.nz <= 8 else ca.SX(1)])
+            # one Newton step on the algebraic equations (for polishing output points)
+            self.f_newton = ca.Function("alg_newton", a, [z - ca.solve(Jz, self.dae["alg"])])
             g = ca.Function("g", [z, x, p, d, t], [self.dae["alg"]])
             self.alg_solver = ca.rootfinder("alg_solve", "newton", g,
                                             {"abstol": 1e-12, "max_iter": 50,
@@ -149,7 +151,8 @@ class Simulator:
 
     def _integrator_options(self, opts):
         o = {"reltol": opts.tolerance, "abstol": opts.tolerance * 1e-2,
-             "max_num_steps": 100000, "print_stats": False}
+             "max_num_steps": getattr(self, "_max_steps", 100000), "print_stats": False,
+             "show_eval_warnings": False}
         if opts.solver == "idas":
             o["calc_ic"] = False
         return o
@@ -471,6 +474,7 @@ class Simulator:
             # find the last output point that can be reached, recording up to it
             lo, hi = 0, len(chunk)
             t_ok, x_ok, z_ok = t, x, z
+            self._max_steps = 20000     # the retries only need to reach the failure point
             while hi - lo > 1:
                 mid = (lo + hi) // 2
                 try:
@@ -481,6 +485,7 @@ class Simulator:
                 record_many(chunk[lo:mid], X, Z, d)
                 t_ok, x_ok, z_ok = chunk[mid - 1], X[:, -1], Z[:, -1]
                 lo = mid
+            del self._max_steps
             raise SimulationError(self._failure_message(t_ok, x_ok, z_ok, p, d, chunk[lo],
                                                         first)) from None
 
@@ -613,10 +618,11 @@ class Simulator:
             if self.nz:
                 # IDAS meets the algebraic equations to its own tolerance; a few Newton steps
                 # at each output point make constraints hold to machine precision
-                try:
-                    Zm = np.array(self.alg_solver.map(n)(Zm, Xm, Pm, Dm, np.asarray(T)[None, :]))
-                except RuntimeError:
-                    pass
+                step = self.f_newton.map(n)
+                Tm = np.asarray(T)[None, :]
+                for _ in range(2):
+                    Zn = np.array(step(Xm, Zm, Pm, Dm, Tm))
+                    Zm = np.where(np.isfinite(Zn), Zn, Zm)
             data = self._output_columns(Xm, Zm, Pm, Dm, T)
         fv = self.compiled.flat.variables
         names = list(self.out_names)

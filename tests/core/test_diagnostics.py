@@ -109,10 +109,6 @@ class ConflictingConstants(Model):
         connect(self.src.n, self.pin.p)
 
 
-@pytest.mark.xfail(strict=True, reason="alias elimination consumes 'v = constant' equations "
-                   "(Ground, Pinned) without provenance: the error names only the one "
-                   "equation left over (or is a plain ModelError naming one side), never the "
-                   "component that fixed the node first")
 @pytest.mark.parametrize("model, culprits", [(ShortedSource, ("src", "g2")),
                                              (ConflictingConstants, ("g", "pin"))])
 def test_over_determined_by_constants_names_both_sides(model, culprits):
@@ -291,10 +287,6 @@ def test_failing_simulation_keeps_the_partial_result(blow_up):
     assert res.message == str(err)
 
 
-@pytest.mark.xfail(strict=True, reason="Simulator._integrate_safely re-runs the failing "
-                   "integration while bisecting the chunk; every run takes max_num_steps "
-                   "(100000) CVODES steps with Inf derivatives, each printing a CasADi "
-                   "'Inf detected' warning: ~280k printed lines and several CPU seconds")
 def test_failing_simulation_fails_fast_and_quietly(blow_up):
     _, printed, cpu = blow_up
     lines = printed.count("\n")
