@@ -210,3 +210,28 @@ def test_error_plots(tmp_path):
     assert len(ragged.axes[0].get_xticklabels()) == 2
     with pytest.raises(ValueError, match="2 labels for 7 columns"):
         plot_errors(t, errors, ["a", "b"])
+
+
+# --------------------------------------------------------------------------------------------
+# layering
+
+
+def test_analysis_is_a_ground_layer():
+    """acausal/analysis imports the standard library, numpy, scipy and matplotlib only (and
+    its own modules), like acausal/result."""
+    import ast
+    import sys
+    from pathlib import Path
+
+    import acausal.analysis
+
+    allowed = {"numpy", "scipy", "matplotlib", "__future__"} | set(sys.stdlib_module_names)
+    for path in Path(acausal.analysis.__file__).parent.glob("*.py"):
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.Import):
+                roots = [alias.name.split(".")[0] for alias in node.names]
+            elif isinstance(node, ast.ImportFrom) and node.level == 0:
+                roots = [node.module.split(".")[0]]
+            else:
+                continue
+            assert set(roots) <= allowed, f"{path.name} imports {roots}"
