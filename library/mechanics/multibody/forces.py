@@ -15,7 +15,6 @@ what it is connected to.
 from __future__ import annotations
 
 import casadi as ca
-import numpy as np
 
 from acausal import (Assert, Parameter, ParameterError, RealInput, Variable, connect, der,
                      noEvent, root)
@@ -242,19 +241,14 @@ class LineForceBase(PartialTwoFrames):
     fixedRotationAtFrame_b = Parameter(False, description="= true, if rotation frame_b.R is "
                                                           "fixed (to directly connect line "
                                                           "forces)")
-    # Start values (guesses) at a generic, non-degenerate point: the compiler chooses the
-    # states with Jacobians evaluated at the start values, and length = |r_rel_0| has no
-    # derivative at r_rel_0 = 0 (MSL gives no start values here).
-    length = Variable(1.0, unit="m", description="Distance between the origin of frame_a and "
-                                                 "the origin of frame_b")
-    s = Variable(1.0, unit="m", description="(Guarded) distance between the origin of frame_a "
-                                            "and the origin of frame_b (>= s_small))")
-    r_rel_0 = Variable(np.full(3, 3 ** -0.5), shape=3, unit="m",
-                       description="Position vector from frame_a to frame_b resolved in world "
-                                   "frame")
-    e_rel_0 = Variable(np.full(3, 3 ** -0.5), shape=3, unit="1",
-                       description="Unit vector in direction from frame_a to frame_b, "
-                                   "resolved in world frame")
+    length = Variable(unit="m", description="Distance between the origin of frame_a and the "
+                                            "origin of frame_b")
+    s = Variable(unit="m", description="(Guarded) distance between the origin of frame_a and "
+                                       "the origin of frame_b (>= s_small))")
+    r_rel_0 = Variable(shape=3, unit="m", description="Position vector from frame_a to frame_b "
+                                                      "resolved in world frame")
+    e_rel_0 = Variable(shape=3, unit="1", description="Unit vector in direction from frame_a "
+                                                      "to frame_b, resolved in world frame")
 
     def build(self):
         super().build()

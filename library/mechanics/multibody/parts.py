@@ -57,6 +57,24 @@ def _visual(default=None, description=""):
     return Parameter(default, structural=True, description=description)
 
 
+def _given(component, name):
+    """The numeric value of parameter `name` as given (modifier or default), or None when it
+    is an expression of other parameters (checked later, in validate)."""
+    for p in component._parameters:
+        if p.name.rsplit(".", 1)[-1] == name and not isinstance(p.value, ca.SX):
+            return np.asarray(p.value, dtype=float)
+    return None
+
+
+def _check_inner(component, inner, outer):
+    """inner <= outer (box hole, cylinder bore) as soon as both numbers are known: before the
+    mass of the hole makes the body's mass negative."""
+    vi, vo = _given(component, inner), _given(component, outer)
+    if vi is not None and vo is not None and float(vi) > float(vo):
+        raise ParameterError(component, inner, f"must not be greater than {outer} "
+                                               f"({float(vo):g})", float(vi))
+
+
 def _world_width_fraction(component) -> float:
     w = find_world(component, required=False)
     return w.defaultWidthFraction if w is not None else 20.0
@@ -275,6 +293,8 @@ class Body(ZeroFolding, Component):
 
     def build(self):
         super().build()
+        _check_sequence(self, "sequence_start", self.sequence_start)
+        _check_sequence(self, "sequence_angleStates", self.sequence_angleStates)
         enforce = self.enforceStates
         abs_sel = "always" if enforce else "avoid"
         self.r_0 = Variable(np.zeros(3), shape=3, unit="m", state_select=abs_sel,
@@ -343,8 +363,10 @@ class Body(ZeroFolding, Component):
 
     def validate(self, value):
         super().validate(value)
-        _check_sequence(self, "sequence_start", self.sequence_start)
-        _check_sequence(self, "sequence_angleStates", self.sequence_angleStates)
+        if self.__dict__.get("_free") and value("m") <= 0:
+            raise ParameterError(self, "m", "a free body (the root of its part of the "
+                                            "connection graph) needs a positive mass",
+                                 value("m"))
         I = np.array([[value("I_11"), value("I_21"), value("I_31")],
                       [value("I_21"), value("I_22"), value("I_32")],
                       [value("I_31"), value("I_32"), value("I_33")]])
@@ -399,6 +421,18 @@ class Body(ZeroFolding, Component):
         fr = self.frame_a
         world = find_world(self)
         w_a, z_a, r_CM, m = self.w_a, self.z_a, self.folded("r_CM"), self.folded("m")
+        centripetal = ca.cross(w_a, ca.cross(w_a, r_CM))
+        free = is_root(fr.R) and not (isinstance(m, ca.SX) and m.is_zero())
+        object.__setattr__(self, "_free", free)
+        if free:
+            # A free body: its acceleration follows from the cut force. The same Newton
+            # equation, solved for a_0 (so that a_0 has the coefficient 1 and the compiler's
+            # tearing does not divide by an entry of T, which may be zero).
+            newton = self.a_0 == self.g_0 + frames.resolve1(
+                fr.R, fr.f / m - ca.cross(z_a, r_CM) - centripetal)
+        else:
+            newton = fr.f == m * (frames.resolve2(fr.R, self.a_0 - self.g_0) +
+                                  ca.cross(z_a, r_CM) + centripetal)
         return super().equations() + self.orientation_equations(fr) + [
             self.r_0 == fr.r_0,
             self.g_0 == world.gravityAcceleration(fr.r_0 + frames.resolve1(fr.R, r_CM)),
@@ -406,8 +440,7 @@ class Body(ZeroFolding, Component):
             self.a_0 == der(self.v_0),
             w_a == frames.angularVelocity2(fr.R),
             z_a == der(w_a),
-            fr.f == m * (frames.resolve2(fr.R, self.a_0 - self.g_0) + ca.cross(z_a, r_CM) +
-                         ca.cross(w_a, ca.cross(w_a, r_CM))),
+            newton,
             fr.t == ca.mtimes(self.I, z_a) + ca.cross(w_a, ca.mtimes(self.I, w_a)) +
             ca.cross(r_CM, fr.f)]
 
@@ -572,6 +605,8 @@ class BodyBox(_BodyWithTwoFrames):
         self.innerHeight = Parameter(self.innerWidth, unit="m",
                                      description="Height of inner box surface (0 <= "
                                                  "innerHeight <= height)")
+        _check_inner(self, "innerWidth", "width")
+        _check_inner(self, "innerHeight", "height")
         L, W, H, iW, iH, rho = (self.length, self.width, self.height, self.innerWidth,
                                 self.innerHeight, self.density)
         self.mo = Parameter(rho * L * W * H, unit="kg", description="Mass of box without hole")
@@ -646,6 +681,7 @@ class BodyCylinder(_BodyWithTwoFrames):
         self.length = Parameter(ca.norm_2(rel), unit="m", description="Length of cylinder")
         self.diameter = Parameter(self.length / _world_width_fraction(self), unit="m",
                                   description="Diameter of cylinder")
+        _check_inner(self, "innerDiameter", "diameter")
         L, rho = self.length, self.density
         self.radius = Parameter(self.diameter / 2, unit="m", description="Radius of cylinder")
         self.innerRadius = Parameter(self.innerDiameter / 2, unit="m",
