@@ -49,7 +49,7 @@ class InitialSystem:
         return "\n".join(lines) + "\n" + str(self.sorted)
 
 
-def build_initial_system(reduced: ReducedModel, modes=frozenset()) -> InitialSystem:
+def build_initial_system(reduced: ReducedModel, solver=None) -> InitialSystem:
     am = reduced.alias
     variables = am.variables
     unknowns = list(reduced.unknowns) + list(reduced.states)
@@ -105,7 +105,7 @@ def build_initial_system(reduced: ReducedModel, modes=frozenset()) -> InitialSys
         lines = [f"the initial system has {len(eqs)} equations for {n_u} unknowns"]
         lines += [f"  undetermined at the start: {unknowns[j].name()}" for j in under[:20]]
         raise StructuralError("\n".join(lines))
-    system = sort_and_tear(eqs, unknowns, "the initial system", modes)
+    system = sort_and_tear(eqs, unknowns, "the initial system", solver)
     composed = compose_blocks(system, inline_linear=True)
     guesses = {t.name(): _start_of(variables.get(t.name())) for t in composed.z}
     checks = [(e, compose(e.residual, composed.value)) for e in redundant]

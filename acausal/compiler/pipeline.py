@@ -17,7 +17,7 @@ from .flatten import FlatModel, flatten
 from .index_reduction import ReducedModel, reduce_index
 from .initial_system import InitialSystem, build_initial_system
 from .instantiate import InstanceTree, instantiate
-from .sort_tear import SortedSystem, sort_and_tear
+from .sort_tear import ExplicitSolver, SortedSystem, sort_and_tear
 from .structure import StructureReport, check_structure
 
 STAGES = ("instantiate", "flatten", "alias", "structure", "index", "sort", "emit", "initial")
@@ -101,12 +101,13 @@ def compile_model(model, overrides: dict | None = None) -> CompiledModel:
         lap("structure")
         reduced = reduce_index(am)
         lap("index")
-        modes = frozenset(reduced.discrete)
-        system = sort_and_tear(reduced.equations, reduced.unknowns, "the model", modes)
+        solver = ExplicitSolver(frozenset(reduced.discrete), tree.values)
+        system = sort_and_tear(reduced.equations, reduced.unknowns, "the model", solver)
         lap("sort")
         emitted = emit(reduced, system)
         lap("emit")
-        initial = build_initial_system(reduced, modes)
+        initial = build_initial_system(reduced, ExplicitSolver(frozenset(reduced.discrete),
+                                                               tree.values))
         lap("initial")
     root = tree.root
     exp = getattr(type(root), "experiment", None) or Experiment()

@@ -48,6 +48,9 @@ class SortedSystem:
     equations: list[FlatEquation]
     unknowns: list[SX]
     blocks: list[Block]
+    #: parameter-only coefficients the explicit solutions divide by (coefficient, variable,
+    #: equation text): they must stay non-zero when parameters change
+    divisors: list = field(default_factory=list)
 
     @property
     def torn_blocks(self):
@@ -70,28 +73,55 @@ class SortedSystem:
         return "\n".join(lines)
 
 
-def solve_for(residual: SX, var: SX, modes=frozenset()):
-    """Explicit solution of residual(var) = 0 if var enters linearly, else None.
+class ExplicitSolver:
+    """Decides whether an equation can be solved explicitly for a variable, and how.
 
-    A coefficient that depends on a mode (an event condition $cond..., or a discrete variable
-    named in `modes`) may vanish in another mode (``tau = if locked then sa else tau_slide``):
-    such an equation is not solved for that variable; the variable is left to the algebraic
-    loop it belongs to, which is solved as a whole in every mode."""
-    J = ca.jacobian(residual, var)
-    if J.is_zero() or ca.depends_on(J, var):
-        return None
-    if not J.is_constant() and any(s.name().startswith("$cond") or s.name() in modes
-                                   for s in ca.symvar(J)):
-        return None
-    if J.is_constant() and float(ca.evalf(J)) == 0.0:
-        return None
-    r0 = ca.substitute(residual, var, SX(0))
-    return -r0 / J
+    residual(var) = 0 is solved as var = -residual(0) / (d residual / d var) when var enters
+    linearly, except where the coefficient could vanish:
+    - it depends on a mode (an event condition $cond..., or a discrete variable in `modes`),
+      as in ``tau = if locked then sa else tau_slide``: the variable is left to the algebraic
+      loop it belongs to, which is solved as a whole in every mode;
+    - it is a parameter expression that is zero for the parameter values the model is
+      compiled with (a resistor with R = 0: v = R*i is then used for v, not for i).
+    Parameter-only coefficients are recorded in ``divisors`` so that a run with other
+    parameter values can check they are still non-zero.
+    """
+
+    def __init__(self, modes=frozenset(), values=None):
+        self.modes = modes
+        self.values = values or {}
+        self.divisors: list[tuple[SX, SX, str]] = []   # (coefficient, variable, equation)
+
+    def __call__(self, residual: SX, var: SX, text: str = ""):
+        J = ca.jacobian(residual, var)
+        if J.is_zero() or ca.depends_on(J, var):
+            return None
+        if J.is_constant():
+            if float(ca.evalf(J)) == 0.0:
+                return None
+        else:
+            names = [s.name() for s in ca.symvar(J)]
+            if any(n.startswith("$cond") or n in self.modes for n in names):
+                return None
+            if names and all(n in self.values for n in names):
+                f = ca.Function("J", [ca.vertcat(*ca.symvar(J))], [J])
+                if float(f([self.values[n] for n in names])) == 0.0:
+                    return None
+                self.divisors.append((J, var, text))
+        r0 = ca.substitute(residual, var, SX(0))
+        return -r0 / J
+
+
+def solve_for(residual: SX, var: SX):
+    """Explicit solution of residual(var) = 0 if var enters linearly, else None."""
+    return ExplicitSolver()(residual, var)
 
 
 def sort_and_tear(equations: list[FlatEquation], unknowns: list[SX],
-                  what: str = "the model", modes=frozenset()) -> SortedSystem:
-    """BLT-sort and tear; `modes` names the discrete variables (see solve_for)."""
+                  what: str = "the model", solver: ExplicitSolver | None = None
+                  ) -> SortedSystem:
+    """BLT-sort and tear; `solver` decides explicit solutions (see ExplicitSolver)."""
+    solver = solver or ExplicitSolver()
     n = len(unknowns)
     if len(equations) != n:
         raise ModelError(f"{what}: {len(equations)} equations for {n} unknowns")
@@ -120,18 +150,18 @@ def sort_and_tear(equations: list[FlatEquation], unknowns: list[SX],
         if len(members) == 1:
             i = members[0]
             j = match[i]
-            sol = solve_for(residuals[i], unknowns[j], modes)
+            sol = solver(residuals[i], unknowns[j], equations[i].text)
             if sol is not None:
                 blocks.append(Block(explicit=[(unknowns[j], i, sol)]))
             else:
                 blocks.append(Block(tear=[unknowns[j]], residuals=[(i, residuals[i])]))
             continue
         blocks.append(_tear(members, [match[i] for i in members], inc, residuals, unknowns,
-                            modes))
-    return SortedSystem(equations, unknowns, blocks)
+                            lambda i, j: solver(residuals[i], unknowns[j], equations[i].text)))
+    return SortedSystem(equations, unknowns, blocks, solver.divisors)
 
 
-def _tear(eqs, vars_, inc, residuals, unknowns, modes) -> Block:
+def _tear(eqs, vars_, inc, residuals, unknowns, solve) -> Block:
     vset = set(vars_)
     eq_vars = {i: [j for j in inc[i] if j in vset] for i in eqs}
     var_eqs = {j: [] for j in vars_}
@@ -145,7 +175,7 @@ def _tear(eqs, vars_, inc, residuals, unknowns, modes) -> Block:
 
     def solution(i, j):
         if (i, j) not in cache:
-            cache[(i, j)] = solve_for(residuals[i], unknowns[j], modes)
+            cache[(i, j)] = solve(i, j)
         return cache[(i, j)]
 
     while unknown:

@@ -123,6 +123,11 @@ class Simulator:
                                              "error_on_fail": True})
         self.f_assert = ca.Function("asserts", a, [ca.vertcat(*[c for c, *_ in em.asserts])
                                                    if em.asserts else ca.SX(0, 1)])
+        divisors = compiled.sorted.divisors + compiled.initial.sorted.divisors
+        self.divisor_text = [f"{eq} is solved for {v.name()} by dividing by {J}"
+                             for J, v, eq in divisors]
+        self.f_divisors = ca.Function("divisors", [p], [ca.vertcat(*[J for J, _, _ in divisors])
+                                                        if divisors else ca.SX(0, 1)])
         self.initializer = Initializer(compiled)
         self.out_names = em.out_names
         self._maps = {}
@@ -154,7 +159,7 @@ class Simulator:
              "max_num_steps": getattr(self, "_max_steps", 100000), "print_stats": False,
              "show_eval_warnings": False}
         if opts.solver == "idas":
-            o["calc_ic"] = False
+            o["calc_ic"] = True   # consistent z and derivatives at every (re)start
         return o
 
     def crossings(self, X, Z, p, D, T):
@@ -362,7 +367,19 @@ class Simulator:
         d[self.i_lambda] = 1.0
         return d
 
+    def check_divisors(self, p):
+        """The explicit solutions chosen at compile time divide by these parameter
+        expressions: refuse parameter values that make one zero."""
+        vals = np.array(self.f_divisors(p)).ravel()
+        bad = [self.divisor_text[k] for k in np.nonzero(vals == 0)[0]]
+        if bad:
+            raise ModelError("with these parameter values the model divides by zero: " +
+                             "; ".join(bad) + ". Give the value when the model is compiled "
+                             "(compile_model(model, overrides) or acausal simulate --param), "
+                             "so the equations are solved another way")
+
     def run(self, opts: SimulationOptions, p: np.ndarray, progress=None) -> Result:
+        self.check_divisors(p)
         t0, tf = opts.start_time, opts.stop_time
         n_grid = int(np.floor((tf - t0) / opts.interval + 1e-9))
         grid = t0 + opts.interval * np.arange(1, n_grid + 1)

@@ -684,7 +684,6 @@ ZERO_COEFFICIENT_BUG = (
     "(Analog.Basic.Resistor and Conductor therefore reject R = 0 and G = 0)")
 
 
-@pytest.mark.xfail(reason=ZERO_COEFFICIENT_BUG, strict=True)
 def test_repro_division_by_a_zero_parameter_coefficient():
     from acausal import Connector, Flow, Potential, Variable
 

@@ -316,9 +316,6 @@ def test_invalid_machine_parameters_name_the_parameter(name, value, fragment):
     assert f"dcpm.{name}" in str(err.value) and fragment in str(err.value)
 
 
-@pytest.mark.xfail(reason="the IDAS restart problem below: with active brush losses the "
-                          "machine is a DAE, and switching 100 V on at t = 0 makes der(ia) "
-                          "jump to 6.7e4 A/s", strict=True)
 def test_lossy_start_up_from_rest():
     res = simulate(drive(LOSSY, TL=40.0))
     assert res.status == "ok"
@@ -334,7 +331,6 @@ IDAS_RESTART_BUG = (
     "lossy DC machine; calc_ic=True (a consistent start) fixes both")
 
 
-@pytest.mark.xfail(reason=IDAS_RESTART_BUG, strict=True)
 def test_repro_idas_restart_after_a_derivative_jump():
     class Jump(Model):
         experiment = Experiment(stop_time=0.2, interval=1e-4, tolerance=1e-7)
