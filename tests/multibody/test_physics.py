@@ -740,3 +740,160 @@ def test_state_selection_does_not_need_start_values_of_line_forces():
     |r_rel_0| has no derivative)"""
     c = compile_model(SlidingDamper)
     assert c.emitted.x_names == ["prismatic.s", "prismatic.v"]
+
+
+# --- more components --------------------------------------------------------------------------
+class HangingOnSpringDamper(Model):
+    """A point mass (1 kg) hanging from the world origin on a parallel spring-damper
+    (c = 100 N/m, d = 20 N.s/m, unstretched 0.5 m) and, beside it, the same on a massive
+    Spring (0.4 kg at the middle) and a Damper in parallel. One line force per point mass has
+    its frame_b fixed in orientation (fixedRotationAtFrame_b): MSL's way to give a point mass
+    on line forces an orientation (two such frames on one mass would be two roots)."""
+    experiment = Experiment(stop_time=6.0, interval=0.01)
+
+    def build(self):
+        self.world = mb.World()
+        self.sd = mb.SpringDamperParallel(c=100, d=20, s_unstretched=0.5,
+                                          fixedRotationAtFrame_b=True)
+        self.mass = mb.PointMass(m=1, r_0={"start": [0, -0.6, 0], "fixed": True},
+                                 v_0={"start": [0, 0, 0], "fixed": True})
+        self.bar = mb.FixedTranslation(r=[1, 0, 0])
+        self.spring = mb.Spring(c=100, s_unstretched=0.5, m=0.4, fixedRotationAtFrame_b=True)
+        self.damper = mb.Damper(d=20)
+        self.mass2 = mb.PointMass(m=1, r_0={"start": [1, -0.6, 0], "fixed": True},
+                                  v_0={"start": [0, 0, 0], "fixed": True})
+        connect(self.world.frame_b, self.sd.frame_a)
+        connect(self.sd.frame_b, self.mass.frame_a)
+        connect(self.world.frame_b, self.bar.frame_a)
+        connect(self.bar.frame_b, self.spring.frame_a)
+        connect(self.spring.frame_b, self.mass2.frame_a)
+        connect(self.bar.frame_b, self.damper.frame_a)
+        connect(self.damper.frame_b, self.mass2.frame_a)
+
+
+def test_line_forces_hang_a_point_mass_at_the_static_equilibrium():
+    res = simulate(HangingOnSpringDamper)
+    assert res.status == "ok"
+    assert res["sd.s"][-1] == pytest.approx(0.5 + G / 100, abs=1e-5)
+    # the spring's point mass (0.4 kg at the middle) hangs half on the body side
+    assert res["spring.s"][-1] == pytest.approx(0.5 + (1 + 0.2) * G / 100, abs=1e-5)
+    assert res["spring.lineForce.r_CM_0[2]"][-1] == pytest.approx(-res["spring.s"][-1] / 2,
+                                                                  abs=1e-9)
+    # the damper dissipates: its loss power is positive while it moves
+    assert np.all(res["damper.lossPower"] >= -1e-9) and np.max(res["sd.lossPower"]) > 0
+
+
+class PushedBetweenFrames(Model):
+    """Force and torque between the world frame and a free body without gravity (resolved
+    in the world frame), and the same through Force + Torque on a second body."""
+    experiment = Experiment(stop_time=1.0, interval=0.01, tolerance=1e-9)
+
+    def build(self):
+        self.world = mb.World(gravityType="NoGravity")
+        kw = dict(m=2, I_11=0.1, I_22=0.1, I_33=0.1, r_0={"start": [1, 0, 0], "fixed": True},
+                  v_0={"start": [0, 0, 0], "fixed": True}, angles_fixed=True, w_0_fixed=True)
+        self.body1 = mb.Body(**kw)
+        self.body2 = mb.Body(**kw)
+        self.ft = mb.ForceAndTorque(resolveInFrame="world")
+        self.f = mb.Force(resolveInFrame="world")
+        self.t = mb.Torque(resolveInFrame="world")
+        self.fy = Constant(k=4.0)
+        self.tz = Constant(k=0.05)
+        self.zero = Constant(k=0.0)
+        connect(self.world.frame_b, self.ft.frame_a)
+        connect(self.ft.frame_b, self.body1.frame_a)
+        connect(self.world.frame_b, self.f.frame_a)
+        connect(self.f.frame_b, self.body2.frame_a)
+        connect(self.world.frame_b, self.t.frame_a)
+        connect(self.t.frame_b, self.body2.frame_a)
+        for vec, values in ((self.ft.force, (0, 1, 0)), (self.ft.torque, (0, 0, 2)),
+                            (self.f.force, (0, 1, 0)), (self.t.torque, (0, 0, 2))):
+            for k, which in enumerate(values):
+                src = {0: self.zero, 1: self.fy, 2: self.tz}[which]
+                connect(src.y, vec[k])
+
+
+def test_force_and_torque_between_frames():
+    res = simulate(PushedBetweenFrames)
+    t = res.time
+    for b in ("body1", "body2"):
+        assert np.allclose(res[f"{b}.r_0[2]"], 0.5 * 2.0 * t ** 2, atol=1e-7)
+        assert np.allclose(res[f"{b}.w_a[3]"], 0.5 * t, atol=1e-7)
+    # the reaction on the world frame: -force, and the moment of the force about the origin
+    assert np.allclose(res["world.frame_b.f[2]"], -8.0, atol=1e-9)
+
+
+@pytest.mark.parametrize("kw, expected", [
+    (dict(rotationType="TwoAxesVectors", n_x=[0, 1, 0], n_y=[-1, 0, 0]), [0, 1, 0]),
+    (dict(rotationType="PlanarRotationSequence", sequence=(3, 1, 2), angles=[90, 0, 0]),
+     [0, 1, 0]),
+    (dict(rotationType="RotationAxis", n=[0, 1, 0], angle=90), [0, 0, -1]),
+])
+def test_fixed_rotation_variants(kw, expected):
+    class M(Model):
+        experiment = Experiment(stop_time=0.1, interval=0.05)
+
+        def build(self):
+            self.world = mb.World()
+            self.rot = mb.FixedRotation(**kw)
+            self.bar = mb.FixedTranslation(r=[1, 0, 0])
+            self.body = mb.Body(m=1)
+            connect(self.world.frame_b, self.rot.frame_a)
+            connect(self.rot.frame_b, self.bar.frame_a)
+            connect(self.bar.frame_b, self.body.frame_a)
+    res = simulate(M)
+    assert np.allclose([res[f"body.r_0[{i}]"][-1] for i in (1, 2, 3)], expected, atol=1e-12)
+    # the world frame carries the weight (flow: the force on the world, downwards)
+    assert res["world.frame_b.f[2]"][-1] == pytest.approx(-G)
+
+
+def test_body_box_and_cylinder_mass_properties():
+    class M(Model):
+        def build(self):
+            self.world = mb.World()
+            self.box = mb.BodyBox(r=[0.5, 0, 0], width=0.06, height=0.04, innerWidth=0.02,
+                                  innerHeight=0.01)
+            self.cyl = mb.BodyCylinder(r=[0, 0.4, 0], diameter=0.1, innerDiameter=0.04,
+                                       density=2700)
+            connect(self.world.frame_b, self.box.frame_a)
+            connect(self.world.frame_b, self.cyl.frame_a)
+    v = compile_model(M).tree.values
+    L, W, H, iW, iH, rho = 0.5, 0.06, 0.04, 0.02, 0.01, 7700
+    mo, mi = rho * L * W * H, rho * L * iW * iH
+    assert v["box.body.m"] == pytest.approx(mo - mi)
+    assert v["box.body.r_CM[1]"] == pytest.approx(0.25)
+    assert v["box.body.I_11"] == pytest.approx((mo * (W * W + H * H) - mi * (iW * iW + iH * iH)) / 12)
+    assert v["box.body.I_22"] == pytest.approx((mo * (L * L + H * H) - mi * (L * L + iH * iH)) / 12)
+    assert v["box.body.I_33"] == pytest.approx((mo * (L * L + W * W) - mi * (L * L + iW * iW)) / 12)
+    L, ro, ri, rho = 0.4, 0.05, 0.02, 2700
+    mo, mi = rho * math.pi * L * ro ** 2, rho * math.pi * L * ri ** 2
+    assert v["cyl.body.m"] == pytest.approx(mo - mi)
+    # the cylinder axis is y: the axial inertia is I_22
+    assert v["cyl.body.I_22"] == pytest.approx((mo * ro ** 2 - mi * ri ** 2) / 2)
+    i_perp = (mo * (L * L + 3 * ro ** 2) - mi * (L * L + 3 * ri ** 2)) / 12
+    assert v["cyl.body.I_11"] == pytest.approx(i_perp) and v["cyl.body.I_33"] == pytest.approx(i_perp)
+    assert abs(v["cyl.body.I_21"]) < 1e-15 and v["cyl.body.r_CM[2]"] == pytest.approx(0.2)
+
+
+class RodLengthFromJoint(Model):
+    """MT_Joints_SphericalSpherical with computeRodLength: the prismatic joint's position is
+    fixed instead, and the rod length (guess 1 m) is computed at initialisation."""
+    experiment = Experiment(stop_time=0.1, interval=0.01)
+    s0 = 1 - math.sqrt(1.04 ** 2 - 0.2 ** 2)
+
+    def build(self):
+        self.world = mb.World()
+        self.rod = mb.SphericalSpherical(computeRodLength=True, rodLength=1.0, m=1,
+                                         rRod_0={"start": [1, 0.2, 0]})
+        self.prismatic = mb.Prismatic(s={"fixed": True, "start": self.s0})
+        self.fixed = mb.Fixed(r=[1, 0.2, 0])
+        connect(self.world.frame_b, self.rod.frame_a)
+        connect(self.rod.frame_b, self.prismatic.frame_a)
+        connect(self.prismatic.frame_b, self.fixed.frame_b)
+
+
+def test_sphericalspherical_computes_its_rod_length_at_initialisation():
+    res = simulate(RodLengthFromJoint)
+    assert res.status == "ok"
+    assert np.allclose(res["rod.rodLength"], 1.04, rtol=1e-9)
+    assert np.allclose(res["prismatic.s"], RodLengthFromJoint.s0, rtol=1e-9)
