@@ -1,4 +1,5 @@
-"""Modelica.Mechanics.MultiBody.Examples.Loops.Engine1a (MSL 4.0.0, with Loops.Utilities.Engine1Base).
+"""Modelica.Mechanics.MultiBody.Examples.Loops.Engine1a (MSL 4.0.0, with
+Loops.Utilities.Engine1Base).
 
 A one-cylinder engine without gas force: a crank shaft (crank1..crank4 on the revolute joint
 ``bearing``, driven through its axis by an inertia J = 1 kg.m2 that starts at w = 10 rad/s),

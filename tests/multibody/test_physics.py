@@ -862,16 +862,20 @@ def test_body_box_and_cylinder_mass_properties():
     mo, mi = rho * L * W * H, rho * L * iW * iH
     assert v["box.body.m"] == pytest.approx(mo - mi)
     assert v["box.body.r_CM[1]"] == pytest.approx(0.25)
-    assert v["box.body.I_11"] == pytest.approx((mo * (W * W + H * H) - mi * (iW * iW + iH * iH)) / 12)
-    assert v["box.body.I_22"] == pytest.approx((mo * (L * L + H * H) - mi * (L * L + iH * iH)) / 12)
-    assert v["box.body.I_33"] == pytest.approx((mo * (L * L + W * W) - mi * (L * L + iW * iW)) / 12)
+    assert v["box.body.I_11"] == pytest.approx((mo * (W * W + H * H) -
+                                                mi * (iW * iW + iH * iH)) / 12)
+    assert v["box.body.I_22"] == pytest.approx((mo * (L * L + H * H) -
+                                                mi * (L * L + iH * iH)) / 12)
+    assert v["box.body.I_33"] == pytest.approx((mo * (L * L + W * W) -
+                                                mi * (L * L + iW * iW)) / 12)
     L, ro, ri, rho = 0.4, 0.05, 0.02, 2700
     mo, mi = rho * math.pi * L * ro ** 2, rho * math.pi * L * ri ** 2
     assert v["cyl.body.m"] == pytest.approx(mo - mi)
     # the cylinder axis is y: the axial inertia is I_22
     assert v["cyl.body.I_22"] == pytest.approx((mo * ro ** 2 - mi * ri ** 2) / 2)
     i_perp = (mo * (L * L + 3 * ro ** 2) - mi * (L * L + 3 * ri ** 2)) / 12
-    assert v["cyl.body.I_11"] == pytest.approx(i_perp) and v["cyl.body.I_33"] == pytest.approx(i_perp)
+    assert v["cyl.body.I_11"] == pytest.approx(i_perp)
+    assert v["cyl.body.I_33"] == pytest.approx(i_perp)
     assert abs(v["cyl.body.I_21"]) < 1e-15 and v["cyl.body.r_CM[2]"] == pytest.approx(0.2)
 
 

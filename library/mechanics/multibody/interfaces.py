@@ -248,6 +248,6 @@ class PartialCutForceBaseSensor(PartialTwoFrames):
             0 == self.frame_a.t + self.frame_b.t]
 
 
-__all__ = ["AxisParameter", "axis_value", "unit_axis", "Frame", "Frame_a", "Frame_b", "Frame_resolve", "find_world", "cardinality",
-           "frame_equations", "assert_connected", "PartialOneFrame_a", "PartialOneFrame_b",
+__all__ = ["AxisParameter", "axis_value", "unit_axis", "ZeroFolding", "Frame", "Frame_a",
+           "Frame_b", "Frame_resolve", "find_world", "cardinality", "frame_equations", "assert_connected", "PartialOneFrame_a", "PartialOneFrame_b",
            "PartialTwoFrames", "PartialElementaryJoint", "PartialCutForceBaseSensor"]

@@ -27,7 +27,7 @@ from __future__ import annotations
 import casadi as ca
 import numpy as np
 
-from acausal import (Assert, Component, ModelError, Parameter, ParameterError, Variable,
+from acausal import (Assert, ModelError, Parameter, ParameterError, Variable,
                      branch, connect, der, noEvent, rooted)
 from acausal.lang.declarations import STATE_SELECT
 from acausal.library.mechanics import rotational, translational

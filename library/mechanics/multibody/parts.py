@@ -16,6 +16,10 @@ Frames.Quaternions.angularVelocity2), which keeps |Q| constant, so that no orien
 constraint and no index reduction is needed; T is built from Q/|Q|. Cardan angles are
 singular when their Jacobian det(dw/dphi_d) vanishes (|cos(phi[2])| = 0 for {1,2,3}); an
 Assert reports it.
+
+Geometry and mass data (r, r_CM, m, I_ij) whose value is exactly zero are folded into the
+equations as constants (see interfaces.ZeroFolding): changing such an element later needs a
+recompilation (a ParameterError says so); non-zero elements stay changeable parameters.
 """
 from __future__ import annotations
 
@@ -30,7 +34,7 @@ from acausal.lang.declarations import STATE_SELECT
 from acausal.library.mechanics import rotational
 
 from . import frames
-from .frames import Quaternions, TransformationMatrices
+from .frames import Quaternions
 from .interfaces import (AxisParameter, Frame_a, Frame_b, PartialTwoFrames, ZeroFolding,
                          axis_value, cardinality, find_world, frame_equations, unit_axis)
 
@@ -242,7 +246,10 @@ class Body(ZeroFolding, Component):
 
     Connections.potentialRoot(frame_a.R) (root if enforceStates). When the body is the root
     (a free body), the orientation is computed from Q (useQuaternions) or from the angles phi
-    (see the module documentation); otherwise Q = {0,0,0,1} and phi = phi_d = phi_dd = 0.
+    (see the module documentation), and the Newton equation is stated solved for the
+    acceleration, a_0 = g_0 + resolve1(frame_a.R, frame_a.f/m - cross(z_a, r_CM)
+    - cross(w_a, cross(w_a, r_CM))) (m > 0 required); otherwise Q = {0,0,0,1} and
+    phi = phi_d = phi_dd = 0. Zero elements of m, r_CM and I are folded (ZeroFolding).
     Initial values: angles_fixed fixes the orientation to
     R_start = axesRotations(sequence_start, angles_start); w_0_fixed fixes
     w_a = resolve2(R_start, w_0_start); z_0_fixed fixes z_a = resolve2(R_start, z_0_start).
