@@ -30,6 +30,7 @@ from ..result import Result
 from .initialize import Initializer
 
 CHUNK = 100000          # output points per integrator call (a restart costs accuracy and time)
+CHUNK_WITH_CROSSINGS = 500   # with state events: look for crossings at least this often
 MAX_EVENT_ITERATIONS = 50
 
 
@@ -430,12 +431,19 @@ class Simulator:
                                                                    max(1, abs(seg_end)))]
                 pts = np.append(pts, seg_end)
                 state_event = None
-                for c0 in range(0, len(pts), CHUNK):
-                    chunk = pts[c0:c0 + CHUNK]
-                    X, Z = self._integrate_safely(t, x, z, p, d, chunk, opts, record_many)
+                size = CHUNK_WITH_CROSSINGS if np.any(self.state_cross) else CHUNK
+                for c0 in range(0, len(pts), size):
+                    chunk = pts[c0:c0 + size]
+                    X, Z, failure = self._integrate_safely(t, x, z, p, d, chunk, opts)
+                    chunk = chunk[:X.shape[1]]
                     D = np.tile(d[:, None], (1, len(chunk)))
                     bad = self.changed_between(t, x, z, X, Z, p, D, chunk, d) \
-                        if np.any(self.state_cross) else np.zeros(len(chunk), dtype=bool)
+                        if np.any(self.state_cross) and len(chunk) else \
+                        np.zeros(len(chunk), dtype=bool)
+                    if failure is not None and not np.any(bad):
+                        # no relation changed before the failure: it is a real one
+                        record_many(chunk, X, Z, d)
+                        raise SimulationError(failure)
                     if np.any(bad):
                         k = int(np.argmax(bad))
                         if k > 0:
@@ -482,16 +490,21 @@ class Simulator:
         res.wall_time = wall
         return res
 
-    def _integrate_safely(self, t, x, z, p, d, chunk, opts, record_many):
-        """Integrate; on a solver failure keep what can be computed and raise."""
+    def _integrate_safely(self, t, x, z, p, d, chunk, opts):
+        """(X, Z, failure): the chunk integrated, or, when the solver fails, the output
+        points it can reach (found by bisection) and the failure message. The caller looks
+        for events in those points first: integrating with frozen conditions past a
+        crossing can itself make the solver fail (a mode whose dynamics diverge)."""
         try:
-            return self.integrate(t, x, z, p, d, chunk, opts)
+            X, Z = self.integrate(t, x, z, p, d, chunk, opts)
+            return X, Z, None
         except RuntimeError as err:
             first = str(err).strip().splitlines()[-1][:300]
-            # find the last output point that can be reached, recording up to it
-            lo, hi = 0, len(chunk)
-            t_ok, x_ok, z_ok = t, x, z
-            self._max_steps = 20000     # the retries only need to reach the failure point
+        lo, hi = 0, len(chunk)
+        t_ok, x_ok, z_ok = t, x, z
+        Xs, Zs = [np.zeros((self.nx, 0))], [np.zeros((self.nz, 0))]
+        self._max_steps = 20000     # the retries only need to reach the failure point
+        try:
             while hi - lo > 1:
                 mid = (lo + hi) // 2
                 try:
@@ -499,12 +512,13 @@ class Simulator:
                 except RuntimeError:
                     hi = mid
                     continue
-                record_many(chunk[lo:mid], X, Z, d)
+                Xs.append(X), Zs.append(Z)
                 t_ok, x_ok, z_ok = chunk[mid - 1], X[:, -1], Z[:, -1]
                 lo = mid
+        finally:
             del self._max_steps
-            raise SimulationError(self._failure_message(t_ok, x_ok, z_ok, p, d, chunk[lo],
-                                                        first)) from None
+        return np.hstack(Xs), np.hstack(Zs), self._failure_message(t_ok, x_ok, z_ok, p, d,
+                                                                   chunk[lo], first)
 
     def _failure_message(self, t, x, z, p, d, t_fail, detail):
         lines = [f"the solver failed between t = {t:.10g} and t = {t_fail:.10g}: {detail}"]

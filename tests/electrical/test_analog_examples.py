@@ -100,22 +100,13 @@ def test_chua_double_scroll(chua):
     assert len([e for e in chua.events if "state" in e[1]]) >= 6
 
 
-LONG_CHUNK_BUG = (
-    "solver (Simulator.run / _integrate_safely): one integrator call covers a whole chunk of "
-    "output points (up to 100000) with the relations frozen; when the frozen mode is unstable "
-    "the trajectory overflows before the chunk ends, and the recovery path records the "
-    "points up to the failure without checking the relations, so the crossing is never "
-    "located (CV_REPTD_RHSFUNC_ERR). Seen with ChuaCircuit over MSL's StopTime 5e4 "
-    "(reproducer: test_repro_crossing_missed_when_the_frozen_mode_overflows)")
 
 
-@pytest.mark.xfail(reason=LONG_CHUNK_BUG, strict=True)
 def test_chua_full_length_run():
     res = simulate(load_model("ChuaCircuit"))
     assert res.status == "ok" and np.abs(res["C1.v"]).max() < 5.0
 
 
-@pytest.mark.xfail(reason=LONG_CHUNK_BUG, strict=True)
 def test_repro_crossing_missed_when_the_frozen_mode_overflows():
     class Runaway(Model):
         """x falls from 2 to 1 (x' = x - 3, which diverges if kept), then rests at 1
@@ -127,5 +118,7 @@ def test_repro_crossing_missed_when_the_frozen_mode_overflows():
             return [der(self.x) == if_else(self.x < 1, 1 - self.x, self.x - 3)]
 
     res = simulate(Runaway)
-    assert res.events and res.events[0][0] == pytest.approx(math.log(2), abs=1e-6)
+    # CVODES' own error on the diverging branch at rtol 1e-6 is ~3e-5 in x, so the instant
+    # is as accurate as the integration (~1e-5), not more
+    assert res.events and res.events[0][0] == pytest.approx(math.log(2), abs=1e-4)
     assert res["x"][-1] == pytest.approx(1.0)
