@@ -168,6 +168,23 @@ def build_parser() -> argparse.ArgumentParser:
                    help="signals to compare (default: all of the reference's)")
     p.set_defaults(func=cmd_compare)
 
+    p = sub.add_parser("export-fmu", parents=[common], help="export a model as an FMU",
+                       description="Compile a model and write it as an FMU (FMI 2.0 or 3.0, "
+                       "Model Exchange or Co-Simulation) with C sources and a binary for "
+                       "this platform (needs a C compiler, gcc or $CC).")
+    _model_args(p)
+    p.add_argument("--fmi-version", type=int, choices=(2, 3), default=2, metavar="{2,3}",
+                   help="FMI version (default 2)")
+    p.add_argument("--fmu-type", type=str.lower, choices=("me", "cs"), default="me",
+                   metavar="{me,cs}",
+                   help="me: Model Exchange, cs: Co-Simulation (default me)")
+    p.add_argument("--tolerance", type=_tolerance, metavar="TOL",
+                   help="relative tolerance of DefaultExperiment and of the Co-Simulation "
+                        "integrator (default: the model's)")
+    p.add_argument("--output", "-o", metavar="OUT.fmu",
+                   help="FMU file to write (default: MODELNAME.fmu here)")
+    p.set_defaults(func=cmd_export_fmu)
+
     p = sub.add_parser("plot", parents=[common], help="plot variables of a result",
                        description="Plot variables of a result file against time.")
     p.add_argument("result", metavar="RESULT", help="result file (.csv or .mat)")
@@ -851,6 +868,37 @@ def cmd_check(args) -> int:
     solver = exp.solver or ("cvodes" if compiled.emitted.is_ode else "idas")
     print(f"  experiment: start {exp.start_time:g} s, stop {exp.stop_time:g} s, interval "
           f"{interval:g} s, tolerance {exp.tolerance:g}, solver {solver}")
+    return EXIT_OK
+
+
+def cmd_export_fmu(args) -> int:
+    from .lang.component import ModelError
+    from .fmu import FMUExportError, export_fmu
+    if args.output:
+        _check_output_path(args.output, (".fmu",))
+    _, compiled, t_compile = _load_and_compile(args)
+    path = args.output or f"{compiled.name}.fmu"
+    if not args.output:
+        _check_output_path(path, (".fmu",))
+    t0 = _time.perf_counter()
+    try:
+        info = export_fmu(compiled, path, fmi_version=args.fmi_version,
+                          fmu_type=args.fmu_type, tolerance=args.tolerance, info=True)
+    except FMUExportError as e:
+        raise CLIError(f"FMU export of {compiled.name} failed: {e}", code=EXIT_FAILED,
+                       cause=e) from None
+    except ModelError as e:
+        raise CLIError(f"model {compiled.name}: {e}", cause=e) from None
+    except OSError as e:
+        raise CLIError(f"cannot write {path}: {e.strerror or e}", cause=e) from None
+    for w in info.warnings:
+        _warn(w)
+    md = info.model_data
+    kind = "Model Exchange" if args.fmu_type == "me" else "Co-Simulation"
+    print(f"wrote {path}: FMI {args.fmi_version}.0 {kind}, {len(md.vars)} variables, "
+          f"{md.nx} states, {len(md.ev_cross)} event indicators, "
+          f"{sum(v.causality == 'parameter' for v in md.vars)} parameters "
+          f"(compile {t_compile:.2f} s, export {_time.perf_counter() - t0:.2f} s)")
     return EXIT_OK
 
 

@@ -182,7 +182,7 @@ def _fmi3(md: ModelData, identifier, token, source_files, generation_tool) -> by
                                              "canHandleVariableCommunicationStepSize": "true",
                                              "maxOutputDerivativeOrder": "0",
                                              "providesIntermediateUpdate": "false",
-                                             "mightReturnEarlyFromDoStep": "false",
+                                             "mightReturnEarlyFromDoStep": "true",
                                              "canReturnEarlyAfterIntermediateUpdate": "false",
                                              "hasEventMode": "false",
                                              "providesEvaluateDiscreteStates": "false"})

@@ -78,6 +78,67 @@ def _compiler(cc: str | None) -> str:
     return path
 
 
+CFLAGS = ["-fPIC", "-fvisibility=hidden", "-std=gnu99", "-w"]
+
+
+def _cache_dir() -> Path:
+    base = os.environ.get("XDG_CACHE_HOME")
+    root = Path(base) if base else Path(tempfile.gettempdir())
+    return root / f"acausal-fmu-objects-{os.getuid() if hasattr(os, 'getuid') else 0}"
+
+
+def _run(cmd):
+    return subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+
+
+def _wait(procs):
+    errors = []
+    for p in procs:
+        out, err = p.communicate()
+        if p.returncode != 0:
+            errors.append((err or out)[-4000:])
+    if errors:
+        raise FMUExportError("compiling the FMU's C sources failed:\n" + "\n".join(errors))
+
+
+def _build_binary(cc, optimization, src, sources, runtime_files, objdir, so):
+    """Compile the sources (in parallel) and link the shared library.
+
+    The runtime's object files depend only on the runtime sources, the compiler and the
+    flags: they are cached (keyed by a hash of those) so that an export compiles only the
+    model's two files."""
+    objdir.mkdir(exist_ok=True)
+    version = subprocess.run([cc, "--version"], capture_output=True, text=True).stdout
+    key = hashlib.sha256()
+    key.update((cc + version + optimization + " ".join(CFLAGS)).encode())
+    for f in sorted(runtime_files):
+        key.update(f.encode() + (src / f).read_bytes())
+    cache = _cache_dir() / key.hexdigest()[:24]
+    objects, procs = [], []
+    runtime_c = [f for f in runtime_files if f.endswith(".c")]
+    cached = cache.is_dir() and all((cache / (f + ".o")).is_file() for f in runtime_c)
+    for f in sources:
+        if not f.endswith(".c"):
+            continue
+        if cached and f in runtime_c:
+            objects.append(cache / (f + ".o"))
+            continue
+        obj = objdir / (f + ".o")
+        procs.append(_run([cc, optimization, *CFLAGS, "-c", str(src / f), "-o", str(obj)]))
+        objects.append(obj)
+    _wait(procs)
+    if not cached:
+        try:
+            tmp = Path(tempfile.mkdtemp(prefix="objects-", dir=str(_cache_dir().parent)))
+            for f in runtime_c:
+                shutil.copy(objdir / (f + ".o"), tmp / (f + ".o"))
+            cache.parent.mkdir(parents=True, exist_ok=True)
+            os.replace(tmp, cache)
+        except OSError:
+            shutil.rmtree(tmp, ignore_errors=True) if "tmp" in locals() else None
+    _wait([_run([cc, "-shared", "-o", str(so), *map(str, objects), "-lm"])])
+
+
 def export_fmu(model_or_compiled, path, fmi_version: int = 2, fmu_type: str = "me",
                tolerance: float | None = None, *, cc: str | None = None,
                optimization: str = "-O1", info: bool = False):
@@ -131,13 +192,7 @@ def export_fmu(model_or_compiled, path, fmi_version: int = 2, fmu_type: str = "m
         bindir = work / "binaries" / plat
         bindir.mkdir(parents=True)
         so = bindir / f"{identifier}.so"
-        cmd = [cc_path, optimization, "-fPIC", "-shared", "-fvisibility=hidden", "-std=gnu99",
-               "-w", "-o", str(so)] + [str(src / f) for f in sources if f.endswith(".c")] + \
-            ["-lm"]
-        r = subprocess.run(cmd, capture_output=True, text=True)
-        if r.returncode != 0:
-            raise FMUExportError("compiling the FMU's C sources failed:\n" +
-                                 (r.stderr or r.stdout)[-4000:])
+        _build_binary(cc_path, optimization, src, sources, runtime_files, work / "obj", so)
         timings["cc"] = _time.perf_counter() - t0
         (work / "modelDescription.xml").write_bytes(
             model_description(md, identifier, token, sources, GENERATION_TOOL))

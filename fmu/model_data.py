@@ -253,7 +253,16 @@ class ModelData:
         fn("algz", [_dense_vec(ca.jacobian(alg, z))])
         self.out_expr = _vertcat(em.outputs)
         fn("out", [ca.densify(self.out_expr)])
-        fn("cross", [ca.densify(cross)])
+        # magnitude of the two sides of each relation (zero = rhs - lhs): the event
+        # indicators of Model Exchange are offset by a tiny fraction of it (see acm_engine.c)
+        scales = []
+        for c in em.crossings:
+            c = SX(c)
+            if c.is_op(ca.OP_SUB):
+                scales.append(ca.fabs(c.dep(0)) + ca.fabs(c.dep(1)))
+            else:
+                scales.append(ca.fabs(c))
+        fn("cross", [ca.densify(ca.vertcat(cross, _vertcat(scales)))])
         fn("tcross", [ca.densify(ca.vertcat(cross, ca.jacobian(cross, TIME)
                                             if em.crossings else SX(0, 1)))])
         fn("upd", [ca.densify(_vertcat([e for _, e in em.discrete_update]))])

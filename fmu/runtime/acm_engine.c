@@ -704,7 +704,18 @@ int acm_event_indicators(acm_inst *m, double *out, size_t n)
     }
     if (acm_solve_alg(m)) return ACM_ERROR;
     if (run_fn(m, ACM_F_CROSS, m->t, m->x, m->z, m->d, m->cross)) return ACM_ERROR;
-    for (k = 0; k < n; k++) out[k] = m->cross[M->ev_cross[k]];
+    /* An importer locates the zero of an indicator and calls the event iteration there,
+     * where the relation is evaluated literally. At g == 0 exactly, a strict relation g > 0
+     * has not changed yet, and the importer would not see the zero again. So the indicator
+     * is offset by eps towards the side the relation changes to: g - eps while the relation
+     * is false (the zero is where g = eps, the relation true), g + eps while it is true; eps
+     * is 1e-12 of the magnitude of the relation's sides (a hysteresis of that width). */
+    for (k = 0; k < n; k++) {
+        int c = M->ev_cross[k];
+        double g = m->cross[c], scale = m->cross[M->ncross + c];
+        double eps = 1e-12 * (1.0 + (isfinite(scale) ? scale : 0.0));
+        out[k] = m->d[M->cond_d[c]] > 0.5 ? g + eps : g - eps;
+    }
     return ACM_OK;
 }
 
@@ -745,7 +756,8 @@ int acm_check_asserts(acm_inst *m)
 
 int acm_do_step(acm_inst *m, double tc, double h, int *terminate)
 {
-    double t_end, scale;
+    double t_end, scale, t_last_event = NAN;
+    int same_time_events = 0;
     *terminate = 0;
     if (!(h >= 0) || !isfinite(h)) {
         acm_log(m, ACM_ERROR, "logStatusError", "communication step size %g is invalid", h);
@@ -773,6 +785,15 @@ int acm_do_step(acm_inst *m, double tc, double h, int *terminate)
     while (m->t < t_end) {
         double te = acm_next_time_event(m), target;
         int time_event = 0, state_event = 0;
+        if (m->t == t_last_event) {
+            if (++same_time_events > 1000) {
+                acm_log(m, ACM_ERROR, "logStatusError", "t = %.12g: more than 1000 events at "
+                        "the same instant (the conditions chatter)", m->t);
+                return ACM_ERROR;
+            }
+        } else {
+            same_time_events = 0;
+        }
         if (te <= t_end + 1e-13 * scale) { target = te < t_end ? te : t_end; time_event = 1; }
         else target = t_end;
         if (acm_integ_advance(m, target, &state_event)) {
@@ -789,6 +810,7 @@ int acm_do_step(acm_inst *m, double tc, double h, int *terminate)
                 m->last_successful_time = m->t;
                 return ACM_ERROR;
             }
+            t_last_event = m->t;
             acm_integ_reset(m);
             if (term) {
                 *terminate = 1;

@@ -71,6 +71,7 @@ typedef struct acm_inst {
     int terminated;
     double last_successful_time;
     int failed;
+    int early_return_allowed;   /* FMI 3 Co-Simulation */
 
     acm_integ integ;
     long n_events;

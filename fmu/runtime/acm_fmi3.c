@@ -153,7 +153,8 @@ FMI3_EXPORT fmi3Instance fmi3InstantiateCoSimulation(fmi3String instanceName,
         size_t nRequiredIntermediateVariables, fmi3InstanceEnvironment instanceEnvironment,
         fmi3LogMessageCallback logMessage, fmi3IntermediateUpdateCallback intermediateUpdate)
 {
-    (void)resourcePath; (void)visible; (void)earlyReturnAllowed;
+    acm_inst *m;
+    (void)resourcePath; (void)visible;
     (void)requiredIntermediateVariables; (void)nRequiredIntermediateVariables;
     (void)intermediateUpdate;
     if (eventModeUsed) {
@@ -163,8 +164,10 @@ FMI3_EXPORT fmi3Instance fmi3InstantiateCoSimulation(fmi3String instanceName,
                        "(hasEventMode=false); events are handled inside fmi3DoStep");
         return NULL;
     }
-    return instantiate(instanceName, instantiationToken, 1, loggingOn, instanceEnvironment,
-                       logMessage);
+    m = (acm_inst *)instantiate(instanceName, instantiationToken, 1, loggingOn,
+                                instanceEnvironment, logMessage);
+    if (m) m->early_return_allowed = earlyReturnAllowed ? 1 : 0;
+    return m;
 }
 
 FMI3_EXPORT fmi3Instance fmi3InstantiateScheduledExecution(fmi3String instanceName,
@@ -893,6 +896,10 @@ FMI3_EXPORT fmi3Status fmi3DoStep(fmi3Instance instance, fmi3Float64 currentComm
     if (term) {
         m->terminated = 1;
         *terminateSimulation = true;
+        /* the importer may take lastSuccessfulTime as the end of the step */
+        if (m->early_return_allowed && m->last_successful_time < currentCommunicationPoint +
+                                                                 communicationStepSize)
+            *earlyReturn = true;
     }
     return fmi3OK;
 }

@@ -20,7 +20,7 @@ enum {
     ACM_F_ALG,      /* residuals of the torn loops, 0 = alg */
     ACM_F_ALGZ,     /* d alg / d z, dense nz x nz, column major */
     ACM_F_OUT,      /* values of every exposed model variable */
-    ACM_F_CROSS,    /* crossing (zero) functions of the event conditions */
+    ACM_F_CROSS,    /* [crossing (zero) functions; magnitudes of the relations' sides] */
     ACM_F_TCROSS,   /* [crossings; d crossings / d t] */
     ACM_F_UPD,      /* discrete equations (values for d[upd_d]) */
     ACM_F_WHENC,    /* when-clause conditions */
