@@ -901,3 +901,106 @@ def test_sphericalspherical_computes_its_rod_length_at_initialisation():
     assert res.status == "ok"
     assert np.allclose(res["rod.rodLength"], 1.04, rtol=1e-9)
     assert np.allclose(res["prismatic.s"], RodLengthFromJoint.s0, rtol=1e-9)
+
+
+class PlanarFourbar(Model):
+    """Planar four-bar in the x-y plane in gravity: crank (0.3 m) on j1 at the origin,
+    coupler (1 m) on j2, rocker (0.7 m) on j4 at (1, 0, 0); the loop is cut by a
+    RevolutePlanarLoopConstraint (j3: two position constraints, no orientation residue).
+    Generic start (crank at 1.2 rad); j2 and j4 start from guesses."""
+    experiment = Experiment(stop_time=1.0, interval=0.01, tolerance=1e-9)
+
+    def build(self):
+        self.world = mb.World()
+        self.j1 = mb.Revolute(phi={"fixed": True, "start": 1.2},
+                              w={"fixed": True, "start": 1.0}, stateSelect="always")
+        self.crank = mb.BodyBox(r=[0.3, 0, 0], width=0.02)
+        self.j2 = mb.Revolute(phi={"start": -0.8})
+        self.coupler = mb.BodyBox(r=[1.0, 0, 0], width=0.02)
+        self.base = mb.FixedTranslation(r=[1.0, 0, 0])
+        self.j4 = mb.Revolute(phi={"start": 1.9})
+        self.rocker = mb.BodyBox(r=[0.7, 0, 0], width=0.02)
+        self.j3 = mb.RevolutePlanarLoopConstraint()
+        connect(self.world.frame_b, self.j1.frame_a)
+        connect(self.j1.frame_b, self.crank.frame_a)
+        connect(self.crank.frame_b, self.j2.frame_a)
+        connect(self.j2.frame_b, self.coupler.frame_a)
+        connect(self.world.frame_b, self.base.frame_a)
+        connect(self.base.frame_b, self.j4.frame_a)
+        connect(self.j4.frame_b, self.rocker.frame_a)
+        connect(self.coupler.frame_b, self.j3.frame_a)
+        connect(self.j3.frame_b, self.rocker.frame_b)
+
+
+def test_planar_loop_constraint_closes_a_four_bar_and_conserves_energy():
+    c = compile_model(PlanarFourbar)
+    assert c.emitted.x_names == ["j1.phi", "j1.w"] and not c.flat.graph.cuts
+    res = simulate(c)
+    assert res.status == "ok"
+    gap = max(np.max(np.abs(res[f"coupler.frame_b.r_0[{i}]"] - res[f"rocker.frame_b.r_0[{i}]"]))
+              for i in (1, 2, 3))
+    assert gap < 1e-9
+    E, K = energy(res, c, ["crank.body", "coupler.body", "rocker.body"])
+    assert np.max(np.abs(E - E[0])) < 1e-6 * np.max(K)
+    assert np.ptp(res["j4.phi"]) > 0.1
+
+
+class CrankWithUniversalSpherical(SlidingCrank):
+    """SlidingCrank with a UniversalSpherical rod (with a body on its frame_ia)."""
+
+    def build(self):
+        self.world = mb.World(gravityType="NoGravity")
+        self.crank_joint = mb.Revolute(useAxisFlange=True,
+                                       phi={"fixed": True, "start": self.phi0},
+                                       w={"fixed": True, "start": 2 * math.pi})
+        self.inertia = rot.Inertia(J=1)
+        self.crank = mb.BodyShape(r=[0.1, 0, 0], m=0.5)
+        self.slider = mb.Prismatic(n=[1, 0, 0], s={"start": 0.4})
+        self.slider_mass = mb.Body(m=1)
+        self.rod = mb.UniversalSpherical(rRod_ia=[0.3, 0, 0], n1_a=[0, 0, 1])
+        self.rodBody = mb.Body(m=0.2, r_CM=[0.15, 0, 0])
+        connect(self.world.frame_b, self.crank_joint.frame_a)
+        connect(self.inertia.flange_b, self.crank_joint.axis)
+        connect(self.crank_joint.frame_b, self.crank.frame_a)
+        connect(self.world.frame_b, self.slider.frame_a)
+        connect(self.slider.frame_b, self.slider_mass.frame_a)
+        connect(self.crank.frame_b, self.rod.frame_a)
+        connect(self.rod.frame_b, self.slider.frame_b)
+        connect(self.rod.frame_ia, self.rodBody.frame_a)
+
+
+@pytest.mark.xfail(reason="compiler (index_reduction): the dummy derivatives are chosen with "
+                   "Jacobians at the start values, which are not a consistent point of this "
+                   "loop (crank T = identity while phi = 0.3): 'the constraint equations "
+                   "crank_joint.frame_b.R.w[1] = ... are singular at the start values'",
+                   strict=True)
+def test_universal_spherical_rod_closes_a_loop():
+    c = compile_model(CrankWithUniversalSpherical)
+    res = simulate(c)
+    assert res.status == "ok"
+
+
+class MountedDrive(Model):
+    """A 1-D torque source (3 N.m) between an inertia and a Mounting1D fixed in the world:
+    the reaction torque reaches the world frame about the axis n."""
+    experiment = Experiment(stop_time=1.0, interval=0.01)
+
+    def build(self):
+        self.world = mb.World(gravityType="NoGravity")
+        self.mounting = mb.Mounting1D(n=[0, 0, 1])
+        self.torque = rot.Torque(useSupport=True)
+        self.inertia = rot.Inertia(J=2, phi={"fixed": True, "start": 0},
+                                   w={"fixed": True, "start": 0})
+        self.tau = Constant(k=3.0)
+        connect(self.world.frame_b, self.mounting.frame_a)
+        connect(self.torque.support, self.mounting.flange_b)
+        connect(self.torque.flange, self.inertia.flange_a)
+        connect(self.tau.y, self.torque.tau)
+
+
+def test_mounting1d_passes_the_support_torque_to_the_frame():
+    res = simulate(MountedDrive)
+    assert res["inertia.w"][-1] == pytest.approx(1.5)
+    assert np.allclose(res["mounting.frame_a.t[3]"], 3.0)
+    assert np.allclose(res["world.frame_b.t[3]"], -3.0)
+    assert np.allclose(res["mounting.flange_b.phi"], 0.0)

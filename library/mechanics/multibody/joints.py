@@ -36,7 +36,7 @@ from . import frames
 from .frames import Quaternions
 from .interfaces import (AxisParameter, Frame_a, PartialElementaryJoint, PartialTwoFrames,
                          ZeroFolding, assert_connected, axis_value, frame_equations, unit_axis)
-from .parts import CARDAN_SINGULARITY, _check_sequence, _vec_norm, _visual
+from .parts import CARDAN_SINGULARITY, _check_sequence, _given, _vec_norm, _visual
 
 EPS = 2.2204460492503131e-16
 
@@ -718,19 +718,9 @@ class UniversalSpherical(PartialTwoFrames):
                                                 "checkTotalPower=true (otherwise dummy)")
     f_b_a1 = Variable(shape=3, unit="N", description="frame_b.f without f_rod part, resolved "
                                                      "in frame_a")
-    eRod_a = Variable(shape=3, unit="1", description="Unit vector in direction of rRod_a, "
-                                                     "resolved in frame_a")
     f_b_a = Variable(shape=3, unit="N", description="frame_b.f resolved in frame_a")
     f_ia_a = Variable(shape=3, unit="N", description="frame_ia.f resolved in frame_a")
     t_ia_a = Variable(shape=3, unit="N.m", description="frame_ia.t resolved in frame_a")
-    n2_a = Variable(shape=3, unit="1", description="Vector in direction of axis 2 of the "
-                                                   "universal joint, resolved in frame_a")
-    length2_n2_a = Variable(1.0, unit="1", description="Square of length of vector n2_a")
-    length_n2_a = Variable(1.0, unit="1", description="Length of vector n2_a")
-    e2_a = Variable(shape=3, unit="1", description="Unit vector in direction of axis 2 of the "
-                                                   "universal joint, resolved in frame_a")
-    e3_a = Variable(shape=3, unit="1", description="Unit vector perpendicular to eRod_ia and "
-                                                   "e2_a, resolved in frame_a")
     der_rRod_a_L = Variable(shape=3, unit="1/s", description="= der(rRod_a)/rodLength")
     w_rel_ia1 = Variable(shape=3, unit="rad/s")
 
@@ -751,6 +741,30 @@ class UniversalSpherical(PartialTwoFrames):
         self.e3_ia = Parameter(ca.cross(self.eRod_ia, self.e2_ia), unit="1",
                                description="Unit vector perpendicular to eRod_ia and e2_ia, "
                                            "resolved in frame_ia")
+        # start values (guesses) of the rod geometry at the configuration with frame_ia
+        # parallel to frame_a, from the given rRod_ia (the compiler chooses the states and
+        # starts Newton there)
+        rod = _given(self, "rRod_ia")
+        rod = np.array([1.0, 0.0, 0.0]) if rod is None or not np.linalg.norm(rod) else rod
+        e_rod = rod / np.linalg.norm(rod)
+        n2 = np.cross(axis_value(self, "n1_a"), e_rod)
+        n2n = float(np.linalg.norm(n2)) or 1.0
+        e2 = n2 / n2n
+        self.eRod_a = Variable(e_rod, shape=3, unit="1",
+                               description="Unit vector in direction of rRod_a, resolved in "
+                                           "frame_a (needed for analytic loop handling)")
+        self.n2_a = Variable(n2, shape=3, unit="1",
+                             description="Vector in direction of axis 2 of the universal "
+                                         "joint (e2_ia), resolved in frame_a")
+        self.length2_n2_a = Variable(n2n ** 2, unit="1",
+                                     description="Square of length of vector n2_a")
+        self.length_n2_a = Variable(n2n, unit="1", description="Length of vector n2_a")
+        self.e2_a = Variable(e2, shape=3, unit="1",
+                             description="Unit vector in direction of axis 2 of the universal "
+                                         "joint (e2_ia), resolved in frame_a")
+        self.e3_a = Variable(np.cross(e_rod, e2), shape=3, unit="1",
+                             description="Unit vector perpendicular to eRod_ia and e2_a, "
+                                         "resolved in frame_a")
         self.rRod_0 = Variable(self.rRod_ia, shape=3, unit="m",
                                description="Position vector from origin of frame_a to origin "
                                            "of frame_b resolved in world frame")
