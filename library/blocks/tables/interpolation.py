@@ -95,7 +95,7 @@ polynomial (in simulation time) valid up to the next one.
 from __future__ import annotations
 
 import math
-from typing import Optional, Sequence, Tuple, Union
+from typing import NamedTuple, Optional, Sequence, Tuple, Union
 
 import numpy as np
 
@@ -104,6 +104,7 @@ from .table_data import TableFileError, is_nearly_equal, validate_time_table
 __all__ = [
     "TimeTable",
     "Table1D",
+    "Polynomial1D",
     "TableRangeError",
     "SMOOTHNESS",
     "EXTRAPOLATION",
@@ -774,6 +775,14 @@ class TimeTable:
 # CombiTable1Ds
 
 
+class Polynomial1D(NamedTuple):
+    """A 1-D table function as polynomial pieces (see :meth:`Table1D.polynomial`)."""
+
+    breakpoints: np.ndarray     #: (K+1,) distinct abscissae, increasing
+    origins: np.ndarray         #: (K+3,) expansion point of each piece
+    coefficients: np.ndarray    #: (K+3, ncols, 4) coefficients of (u - origin)**k
+
+
 class Table1D:
     """Interpolation of a CombiTable1Ds (y = f(u)) with MSL 4.0.0 semantics.
 
@@ -834,6 +843,34 @@ class Table1D:
     @property
     def u_max(self) -> float:
         return float(self.table[-1, 0])
+
+    def polynomial(self) -> "Polynomial1D":
+        """The function f(u) of :meth:`evaluate` as breakpoints and polynomial pieces.
+
+        With ``b = breakpoints`` (``b_0 = u_min < ... < b_K = u_max``), piece ``j``
+        is ``f(u) = sum_k coefficients[j, :, k] * (u - origins[j])**k`` and
+
+        * ``j = 0`` for ``u < b_0`` (left extrapolation),
+        * ``j = k + 1`` for ``b_k <= u < b_{k+1}``,
+        * ``j = K + 2`` at exactly ``u = b_K`` (the last row),
+        * ``j = K + 1`` for ``u > b_K`` (right extrapolation).
+
+        Extrapolation ``Periodic`` maps u into ``[u_min, u_max]`` first and
+        ``NoExtrapolation`` refuses u outside it (see :meth:`evaluate`); the
+        extrapolation pieces then never apply.  A table of one row gives
+        ``K = 0`` and three constant pieces.  The arrays are read-only copies.
+        """
+        if self._single:
+            coef = np.zeros((3, self.ncols, 4))
+            coef[:, :, 0] = self._row
+            bp = np.array([self.u_min])
+            origin = np.full(3, self.u_min)
+        else:
+            bp, origin, coef = (self._p.bp.copy(), self._p.origin.copy(),
+                                self._p.coef.copy())
+        for a in (bp, origin, coef):
+            a.flags.writeable = False
+        return Polynomial1D(bp, origin, coef)
 
     def evaluate(self, u, derivative: int = 0) -> np.ndarray:
         """Outputs (or d^k/du^k) at u: scalar -> (ncols,), array -> (len, ncols)."""
