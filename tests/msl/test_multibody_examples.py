@@ -26,11 +26,15 @@ from acausal.simulate import simulate
 MODELS = Path(__file__).resolve().parents[2] / "models" / "msl"
 
 TEARING_ZERO_PIVOT = (
-    "compiler (sort_tear): tearing solves equations explicitly for a variable whose "
-    "coefficient is zero at the operating point (a rotation-matrix entry such as sin(phi) at "
-    "phi = 0, or an unknown that is constant 0 after alias substitution) -> NaN at the first "
-    "right-hand side evaluation; reproducers test_repro_runtime_zero_pivot and "
-    "test_repro_zero_after_substitution in tests/multibody/test_physics.py")
+    "compiler (sort_tear.ExplicitSolver): tearing solves equations explicitly for a variable "
+    "whose coefficient depends on other unknowns and is zero at the operating point (an entry "
+    "of a rotation matrix such as sin(phi) at phi = 0; in PendulumWithSpringDamper also an "
+    "entry that is constant 0 once the World's constants are substituted) -> NaN at the first "
+    "right-hand side evaluation. Accepting only constant or parameter coefficients for "
+    "explicit solutions makes PendulumWithSpringDamper and Fourbar1 pass (Engine1a then stops "
+    "at the IDAS restart at t = 4 with IDACalcIC IDA_LINESEARCH_FAIL); reproducers "
+    "test_repro_runtime_zero_pivot and test_repro_zero_after_substitution in "
+    "tests/multibody/test_physics.py")
 
 EXAMPLES = {
     "Pendulum": None,
