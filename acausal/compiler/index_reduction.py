@@ -82,22 +82,22 @@ def reduce_index(am: AliasModel, start_values: dict[str, float] | None = None) -
     disc = [v.name for v in am.variables.values() if v.variability == "discrete"]
     disc_set = set(disc)
 
-    # variable chains from the derivative symbols that exist
+    # variable chains x, der(x), ... up to the highest derivative the equations use (the
+    # table may hold higher ones from an earlier index reduction of the same model)
+    used = {v.name() for v in ca.symvar(ca.vertcat(*[e.residual for e in am.equations]))} \
+        if am.equations else set()
     chains: dict[str, list[SX]] = {v.name: [v.sym] for v in cont}
-    base_of = {}
-    for v in cont:
-        base_of[v.name] = v.name
-    changed = True
-    while changed:
-        changed = False
-        for info in table.info.values():
-            if info.kind == "der" and info.base in base_of and info.name not in base_of:
-                base = base_of[info.base]
-                chain = chains[base]
-                if chain[-1].name() == info.base:
-                    chain.append(info.sym)
-                    base_of[info.name] = base
-                    changed = True
+    base_of = {v.name: v.name for v in cont}
+    for name, chain in chains.items():
+        while True:
+            dname = f"der({chain[-1].name()})"
+            if dname not in table.info:
+                break
+            chain.append(table.info[dname].sym)
+        while len(chain) > 1 and chain[-1].name() not in used:
+            chain.pop()
+        for s in chain[1:]:
+            base_of[s.name()] = name
     cont_names = set(base_of)
 
     eqs, disc_eqs = [], []
@@ -274,11 +274,15 @@ def _order_of(j, var_syms, chains, var_base):
 
 
 def _start_point(am: AliasModel, syms, start_values):
-    """Numeric values of every symbol at the start values (guesses), for Jacobian checks."""
+    """Numeric values of every symbol at the start values (guesses), or at the given values
+    (a point of a run, for a new state selection), for the Jacobian of the selection."""
     vals = {}
     for name, v in am.variables.items():
         s = start_values.get(name, v.start)
         vals[name] = 0.0 if s is None else float(s)
+    for s in syms:
+        if s.name() in start_values and s.name() not in vals:
+            vals[s.name()] = float(start_values[s.name()])
     vals.update(am.flat.parameters)
     return vals
 

@@ -115,4 +115,29 @@ def compile_model(model, overrides: dict | None = None) -> CompiledModel:
                          emitted, initial, timings)
 
 
-__all__ = ["CompiledModel", "compile_model", "STAGES", "Model"]
+def reselect_states(compiled: CompiledModel, values: dict[str, float],
+                    known: dict | None = None):
+    """The same model with states chosen again, at the point `values` (variable name ->
+    value, derivatives included) of a run: index reduction, sorting, emission and the initial
+    system are redone; instantiation, flattening and alias elimination are kept.
+
+    Returns (state names, CompiledModel); when `known` (state names -> object) already has
+    the selection, only the state names are computed and (names, None) is returned."""
+    tree, am = compiled.tree, compiled.alias
+    t0 = _time.perf_counter()
+    with active_table(tree.table):
+        reduced = reduce_index(am, values)
+        key = tuple(s.name() for s in reduced.states)
+        if known is not None and key in known:
+            return key, None
+        solver = ExplicitSolver(frozenset(reduced.discrete), tree.values)
+        system = sort_and_tear(reduced.equations, reduced.unknowns, "the model", solver)
+        emitted = emit(reduced, system)
+        initial = build_initial_system(reduced, ExplicitSolver(frozenset(reduced.discrete),
+                                                               tree.values))
+    timings = {"reselect": _time.perf_counter() - t0}
+    return key, CompiledModel(compiled.name, compiled.experiment, tree, compiled.flat, am,
+                              compiled.structure, reduced, system, emitted, initial, timings)
+
+
+__all__ = ["CompiledModel", "compile_model", "reselect_states", "STAGES", "Model"]

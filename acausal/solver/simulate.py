@@ -221,8 +221,9 @@ class Simulator:
             np.column_stack([x0, X]), np.column_stack([z0, Z]), np.tile(p[:, None], (1, n + 1)),
             np.tile(d[:, None], (1, n + 1)), np.concatenate([[t0], T])[None, :])).ravel()
         self._det_scale = max(self._det_scale, float(np.max(np.abs(dets))))
+        limit = self.RESELECT_RATIO if self.dynamic_state_selection else 1e-5
         singular = (np.sign(dets[1:]) != np.sign(dets[:-1])) | \
-            (np.abs(dets[1:]) < 1e-5 * self._det_scale)
+            (np.abs(dets[1:]) < limit * self._det_scale)
         flips = np.nonzero(singular)[0]
         if len(flips):
             k = int(flips[0])
@@ -387,21 +388,6 @@ class Simulator:
         if len(grid) == 0 or grid[-1] < tf - 1e-12 * max(1, abs(tf)):
             grid = np.append(grid, tf)
         grid[-1] = min(grid[-1], tf)
-        rows_t, rows_x, rows_z, rows_d = [], [], [], []   # blocks of columns
-        events = []
-
-        def record_many(T, X, Z, d):
-            rows_t.append(np.asarray(T, dtype=float))
-            rows_x.append(X), rows_z.append(Z)
-            rows_d.append(np.tile(d[:, None], (1, len(T))))
-
-        def record(t, x, z, d):
-            record_many([t], x[:, None], z[:, None], d)
-
-        def last_time():
-            return rows_t[-1][-1] if rows_t else None
-
-        status, message = "ok", ""
         self._det_scale = 0.0
         self._warnings = []
         t = t0
@@ -421,74 +407,159 @@ class Simulator:
             prev, d = d_new, d_new
         d[self.i_initial] = 0.0
         x, z = self.initializer.solve(p, d, t) if self.nx or self.nz else (x, z)
-        record(t, x, z, d.copy())
         wall0 = _time.perf_counter()
-        try:
-            while t < tf - 1e-14 * max(1.0, abs(tf)):
-                te = self.next_time_event(p, d, t, tf)
-                seg_end = min(te, tf)
-                pts = grid[(grid > t + 1e-14 * max(1, abs(t))) & (grid < seg_end - 1e-14 *
-                                                                   max(1, abs(seg_end)))]
-                pts = np.append(pts, seg_end)
-                state_event = None
-                size = CHUNK_WITH_CROSSINGS if np.any(self.state_cross) else CHUNK
-                for c0 in range(0, len(pts), size):
-                    chunk = pts[c0:c0 + size]
-                    X, Z, failure = self._integrate_safely(t, x, z, p, d, chunk, opts)
-                    chunk = chunk[:X.shape[1]]
-                    D = np.tile(d[:, None], (1, len(chunk)))
-                    bad = self.changed_between(t, x, z, X, Z, p, D, chunk, d) \
-                        if np.any(self.state_cross) and len(chunk) else \
-                        np.zeros(len(chunk), dtype=bool)
-                    if failure is not None and not np.any(bad):
-                        # no relation changed before the failure: it is a real one
-                        record_many(chunk, X, Z, d)
-                        raise SimulationError(failure)
-                    if np.any(bad):
-                        k = int(np.argmax(bad))
-                        if k > 0:
-                            record_many(chunk[:k], X[:, :k], Z[:, :k], d)
-                            t, x, z = chunk[k - 1], X[:, k - 1], Z[:, k - 1]
-                        state_event = self._locate(t, x, z, p, d, chunk[k], X[:, k],
-                                                   Z[:, k], opts)
-                        break
-                    singular = self._singular_selection(t, x, z, X, Z, p, d, chunk) \
-                        if self.nz else None
-                    if singular is None and self.em.asserts:
-                        singular = self._failed_assert(X, Z, p, d, chunk)
-                    if singular is not None:
-                        k, message = singular
-                        record_many(chunk[:k], X[:, :k], Z[:, :k], d)
-                        raise SimulationError(message)
-                    record_many(chunk, X, Z, d)
-                    t, x, z = chunk[-1], X[:, -1], Z[:, -1]
-                    if progress:
-                        progress(t)
-                if state_event is not None:
-                    t, x, z = state_event
-                    kind = "state event"
-                elif seg_end == te and te <= tf:
-                    kind = "time event"
-                else:
-                    continue
-                # the left limit is already recorded at t (last integration point)
-                if last_time() != t:
-                    record(t, x, z, d.copy())
-                x, z, d, term = self.event_iteration(t, x, z, p, d)
-                events.append((t, kind))
-                record(t, x, z, d.copy())
-                if term:
-                    status, message = "terminated", term
-                    break
-        except SimulationError as e:
-            result = self._result(rows_t, rows_x, rows_z, rows_d, p, "failed", str(e), events)
-            raise SimulationError(str(e), result) from None
+        sim, parts, events = self, [], []
+        rows = _Rows()
+        rows.record(t, x, z, d.copy())
+        while True:
+            try:
+                status, message = sim._march(t, x, z, d, p, opts, grid, progress, rows,
+                                             events)
+            except _Reselect as r:
+                # the states chosen at the start stop determining the others: choose again
+                # at this point and go on with the new selection
+                parts.append(sim._result(rows, p, "ok", "", []))
+                values = dict(zip(sim.out_names, sim.output_vector(r.x, r.z, p, r.d, r.t)))
+                new = sim.reselected(values)
+                t = r.t
+                x, z, d = new.state_from(values, sim, r.d, p, t)
+                events.append((t, "states re-selected: " + ", ".join(new.em.x_names)))
+                new._det_scale, new._warnings = 0.0, sim._warnings
+                sim, rows = new, _Rows()     # (the row at t is the previous part's last)
+                continue
+            except SimulationError as e:
+                parts.append(sim._result(rows, p, "failed", str(e), []))
+                result = _merge(parts, "failed", str(e), events)
+                raise SimulationError(str(e), result) from None
+            break
         wall = _time.perf_counter() - wall0
-        if self._warnings:
-            message = "; ".join(([message] if message else []) + self._warnings)
-        res = self._result(rows_t, rows_x, rows_z, rows_d, p, status, message, events)
+        if sim._warnings:
+            message = "; ".join(([message] if message else []) + sim._warnings)
+        parts.append(sim._result(rows, p, status, message, []))
+        res = _merge(parts, status, message, events)
         res.wall_time = wall
         return res
+
+    def _march(self, t, x, z, d, p, opts, grid, progress, rows, events):
+        """Integrate from (t, x, z, d) to the stop time, handling events; returns (status,
+        message). Raises _Reselect where the state selection turns singular."""
+        tf = opts.stop_time
+        while t < tf - 1e-14 * max(1.0, abs(tf)):
+            te = self.next_time_event(p, d, t, tf)
+            seg_end = min(te, tf)
+            pts = grid[(grid > t + 1e-14 * max(1, abs(t))) & (grid < seg_end - 1e-14 *
+                                                               max(1, abs(seg_end)))]
+            pts = np.append(pts, seg_end)
+            state_event = None
+            # with state events or algebraic iteration variables (whose state selection is
+            # checked) look at the trajectory at least every CHUNK_WITH_CROSSINGS points
+            size = CHUNK_WITH_CROSSINGS if np.any(self.state_cross) or self.nz else CHUNK
+            for c0 in range(0, len(pts), size):
+                chunk = pts[c0:c0 + size]
+                X, Z, failure = self._integrate_safely(t, x, z, p, d, chunk, opts)
+                chunk = chunk[:X.shape[1]]
+                D = np.tile(d[:, None], (1, len(chunk)))
+                bad = self.changed_between(t, x, z, X, Z, p, D, chunk, d) \
+                    if np.any(self.state_cross) and len(chunk) else \
+                    np.zeros(len(chunk), dtype=bool)
+                if failure is not None and not np.any(bad):
+                    if self.nz and self.dynamic_state_selection and len(chunk):
+                        singular = self._singular_selection(t, x, z, X, Z, p, d, chunk)
+                        k = singular[0] if singular is not None else len(chunk)
+                        rows.record_many(chunk[:k], X[:, :k], Z[:, :k], d)
+                        if k:
+                            t, x, z = chunk[k - 1], X[:, k - 1], Z[:, k - 1]
+                        if singular is not None or self._selection_degraded(t, x, z, p, d):
+                            raise _Reselect(t, x, z, d)
+                    else:
+                        rows.record_many(chunk, X, Z, d)
+                    # no relation changed before the failure, the states are fine: it is a
+                    # real failure
+                    raise SimulationError(failure)
+                if np.any(bad):
+                    k = int(np.argmax(bad))
+                    if k > 0:
+                        rows.record_many(chunk[:k], X[:, :k], Z[:, :k], d)
+                        t, x, z = chunk[k - 1], X[:, k - 1], Z[:, k - 1]
+                    state_event = self._locate(t, x, z, p, d, chunk[k], X[:, k],
+                                               Z[:, k], opts)
+                    break
+                singular = self._singular_selection(t, x, z, X, Z, p, d, chunk) \
+                    if self.nz else None
+                if singular is not None and self.dynamic_state_selection:
+                    k = singular[0]
+                    if k > 0:
+                        rows.record_many(chunk[:k], X[:, :k], Z[:, :k], d)
+                        t, x, z = chunk[k - 1], X[:, k - 1], Z[:, k - 1]
+                    raise _Reselect(t, x, z, d)
+                if singular is None and self.em.asserts:
+                    singular = self._failed_assert(X, Z, p, d, chunk)
+                if singular is not None:
+                    k, message = singular
+                    rows.record_many(chunk[:k], X[:, :k], Z[:, :k], d)
+                    raise SimulationError(message)
+                rows.record_many(chunk, X, Z, d)
+                t, x, z = chunk[-1], X[:, -1], Z[:, -1]
+                if progress:
+                    progress(t)
+            if state_event is not None:
+                t, x, z = state_event
+                kind = "state event"
+            elif seg_end == te and te <= tf:
+                kind = "time event"
+            else:
+                continue
+            # the left limit is already recorded at t (last integration point)
+            if rows.last_time() != t:
+                rows.record(t, x, z, d.copy())
+            x, z, d, term = self.event_iteration(t, x, z, p, d)
+            events.append((t, kind))
+            rows.record(t, x, z, d.copy())
+            if term:
+                return "terminated", term
+        return "ok", ""
+
+    # --- dynamic state selection ----------------------------------------------------------
+    #: re-select states where the chosen ones turn singular (else stop with an error)
+    dynamic_state_selection = True
+    MAX_RESELECTIONS = 1000
+    #: re-select when the determinant of the algebraic Jacobian falls below this fraction of
+    #: the largest value seen with the current states
+    RESELECT_RATIO = 0.2
+
+    def _selection_degraded(self, t, x, z, p, d):
+        det = abs(float(self.f_alg_det(x, z, p, d, t)))
+        return det < 0.5 * self._det_scale
+
+    def output_vector(self, x, z, p, d, t):
+        return np.array(self.f_out(x, z, p, d, t)).ravel()
+
+    def reselected(self, values):
+        """A Simulator of the same model with states chosen at these variable values."""
+        from ..compiler.pipeline import reselect_states
+        count = getattr(self, "_reselections", 0) + 1
+        if count > self.MAX_RESELECTIONS:
+            raise SimulationError(f"the states had to be re-selected {count} times; the "
+                                  f"motion keeps passing singular configurations of the "
+                                  f"chosen states")
+        # simulators of every selection met so far, shared by the family (switching back
+        # and forth between two selections compiles each once)
+        family = self.__dict__.setdefault("_family", {tuple(self.em.x_names): self})
+        key, compiled = reselect_states(self.compiled, values, family)
+        new = family.get(key) or Simulator(compiled)
+        family[key] = new
+        new._family = family
+        new._reselections = count
+        return new
+
+    def state_from(self, values, old, d_old, p, t):
+        """(x, z, d) of this simulator from the variable values of another selection."""
+        x = np.array([values[n] for n in self.em.x_names])
+        z = np.array([values.get(s.name(), 0.0) for s in self.em.z])
+        old_d = dict(zip(old.em.d_names, d_old))
+        d = np.array([old_d.get(n, 0.0) for n in self.em.d_names])
+        z = self.solve_alg(x, z, p, d, t)
+        return x, z, d
 
     def _integrate_safely(self, t, x, z, p, d, chunk, opts):
         """(X, Z, failure): the chunk integrated, or, when the solver fails, the output
@@ -636,15 +707,15 @@ class Simulator:
             data[:, j] = k if kind == "c" else sign * sources[kind][k]
         return data
 
-    def _result(self, T, X, Z, D, p, status, message, events):
-        T = np.concatenate(T) if T else np.zeros(0)
+    def _result(self, rows, p, status, message, events):
+        T = np.concatenate(rows.t) if rows.t else np.zeros(0)
         n = len(T)
         if n == 0:
             data = np.zeros((0, len(self.out_names)))
         else:
-            Xm = np.hstack(X)
-            Zm = np.hstack(Z)
-            Dm = np.hstack(D)
+            Xm = np.hstack(rows.x)
+            Zm = np.hstack(rows.z)
+            Dm = np.hstack(rows.d)
             Pm = np.tile(p[:, None], (1, n))
             if self.nz:
                 # IDAS meets the algebraic equations to its own tolerance; a few Newton steps
@@ -695,3 +766,52 @@ def parameter_vector(compiled, overrides: dict | None = None) -> np.ndarray:
             values = fresh
         check_parameters(compiled.tree, values)
     return np.array([values[n] for n in em.p_names], dtype=float)
+
+
+class _Rows:
+    """Result rows as blocks of columns (time, states, algebraic, discrete values)."""
+
+    def __init__(self):
+        self.t, self.x, self.z, self.d = [], [], [], []
+
+    def record_many(self, T, X, Z, d):
+        self.t.append(np.asarray(T, dtype=float))
+        self.x.append(X), self.z.append(Z)
+        self.d.append(np.tile(d[:, None], (1, len(T))))
+
+    def record(self, t, x, z, d):
+        self.record_many([t], x[:, None], z[:, None], d)
+
+    def last_time(self):
+        return self.t[-1][-1] if self.t else None
+
+
+class _Reselect(Exception):
+    """Raised inside a run where the chosen states stop determining the other variables."""
+
+    def __init__(self, t, x, z, d):
+        super().__init__(f"re-select states at t = {t}")
+        self.t, self.x, self.z, self.d = t, x, z, d
+
+
+def _merge(parts: list, status, message, events) -> Result:
+    """One Result from the parts of a run with several state selections (columns by the
+    names of the first part; a name a later part lacks is NaN there)."""
+    if len(parts) == 1:
+        r = parts[0]
+        r.status, r.message, r.events = status, message, events
+        return r
+    names = parts[0].names
+    blocks = []
+    for r in parts:
+        index = {n: k for k, n in enumerate(r.names)}
+        block = np.full((len(r.time), len(names)), np.nan)
+        for j, n in enumerate(names):
+            if n in index:
+                block[:, j] = r.data[:, index[n]]
+        blocks.append(block)
+    first = parts[0]
+    return Result(np.concatenate([r.time for r in parts]), names, np.vstack(blocks),
+                  units=first.units, descriptions=first.descriptions,
+                  parameters=first.parameters, model_name=first.model_name, status=status,
+                  message=message, events=events)

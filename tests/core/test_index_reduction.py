@@ -228,10 +228,6 @@ class SwingingMinimal(MinimalPendulum):
     theta = Variable(start=TH_BIG, fixed=True)
 
 
-@pytest.mark.xfail(strict=True, reason="no dynamic state selection: dummies are chosen once at "
-                   "the start values (index_reduction._select_columns), here y, vy; at the "
-                   "bottom (x = 0) their constraint Jacobian is singular and the run stops "
-                   "with a SimulationError at t = 0.75")
 def test_large_swing_pendulum_matches_minimal_coordinates():
     res = simulate(SwingingPendulum)
     ref = simulate(SwingingMinimal)
@@ -241,13 +237,28 @@ def test_large_swing_pendulum_matches_minimal_coordinates():
     assert err < 1e-5, err
 
 
-def test_singular_state_selection_is_reported_not_integrated_through():
-    """Until states are re-selected during a run, a selection that becomes singular stops the
-    run with an error naming the states and the time, and keeps the result up to there."""
-    from acausal.solver.simulate import SimulationError
+def test_singular_state_selection_is_reported_without_dynamic_selection():
+    """With dynamic state selection switched off, a selection that becomes singular stops
+    the run with an error naming the states and the time, and keeps the result up to there
+    (it is never integrated through)."""
+    from acausal.compiler.pipeline import compile_model
+    from acausal.simulate import options_for
+    from acausal.solver.simulate import SimulationError, Simulator, parameter_vector
+    compiled = compile_model(SwingingPendulum)
+    sim = Simulator(compiled)
+    sim.dynamic_state_selection = False
     with pytest.raises(SimulationError, match="stop determining") as err:
-        simulate(SwingingPendulum)
+        sim.run(options_for(compiled), parameter_vector(compiled))
     partial = err.value.result
     assert partial is not None and partial.status == "failed"
     # it stops near the bottom, x = 0, where the chosen y, vy no longer determine x
     assert abs(partial["x"][-1]) < 0.2
+
+
+def test_dynamic_state_selection_switches_between_x_and_y():
+    res = simulate(SwingingPendulum)
+    switches = [(t, e) for t, e in res.events if e.startswith("states re-selected")]
+    assert switches and switches[0][1].endswith("x, vx")
+    assert len(set(e for _, e in switches)) == 2
+    # the length constraint holds through the switches
+    assert np.max(np.abs(res["x"] ** 2 + res["y"] ** 2 - PEND_L ** 2)) < 1e-9
