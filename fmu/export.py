@@ -101,41 +101,39 @@ def _wait(procs):
         raise FMUExportError("compiling the FMU's C sources failed:\n" + "\n".join(errors))
 
 
-def _build_binary(cc, optimization, src, sources, runtime_files, objdir, so):
+def _build_binary(cc, optimization, src, sources, objdir, so):
     """Compile the sources (in parallel) and link the shared library.
 
-    The runtime's object files depend only on the runtime sources, the compiler and the
-    flags: they are cached (keyed by a hash of those) so that an export compiles only the
-    model's two files."""
+    An object file depends only on its source, the compiler and the flags, so objects are
+    cached by a hash of those: the runtime's files are compiled once, and the model's
+    generated functions once for all four kinds of FMU of the same model."""
     objdir.mkdir(exist_ok=True)
     version = subprocess.run([cc, "--version"], capture_output=True, text=True).stdout
-    key = hashlib.sha256()
-    key.update((cc + version + optimization + " ".join(CFLAGS)).encode())
-    for f in sorted(runtime_files):
-        key.update(f.encode() + (src / f).read_bytes())
-    cache = _cache_dir() / key.hexdigest()[:24]
-    objects, procs = [], []
-    runtime_c = [f for f in runtime_files if f.endswith(".c")]
-    cached = cache.is_dir() and all((cache / (f + ".o")).is_file() for f in runtime_c)
+    headers = b"".join((src / f).read_bytes() for f in sorted(sources) if f.endswith(".h"))
+    cache = _cache_dir()
+    objects, procs, fresh = [], [], []
     for f in sources:
         if not f.endswith(".c"):
             continue
-        if cached and f in runtime_c:
-            objects.append(cache / (f + ".o"))
+        key = hashlib.sha256((cc + version + optimization + " ".join(CFLAGS)).encode() +
+                             headers + (src / f).read_bytes()).hexdigest()[:32]
+        cached = cache / f"{key}.o"
+        if cached.is_file():
+            objects.append(cached)
             continue
         obj = objdir / (f + ".o")
         procs.append(_run([cc, optimization, *CFLAGS, "-c", str(src / f), "-o", str(obj)]))
         objects.append(obj)
+        fresh.append((obj, cached))
     _wait(procs)
-    if not cached:
+    for obj, cached in fresh:
         try:
-            tmp = Path(tempfile.mkdtemp(prefix="objects-", dir=str(_cache_dir().parent)))
-            for f in runtime_c:
-                shutil.copy(objdir / (f + ".o"), tmp / (f + ".o"))
-            cache.parent.mkdir(parents=True, exist_ok=True)
-            os.replace(tmp, cache)
+            cache.mkdir(parents=True, exist_ok=True)
+            tmp = cached.with_name(f"{cached.name}.{os.getpid()}.tmp")
+            shutil.copy(obj, tmp)
+            os.replace(tmp, cached)
         except OSError:
-            shutil.rmtree(tmp, ignore_errors=True) if "tmp" in locals() else None
+            pass
     _wait([_run([cc, "-shared", "-o", str(so), *map(str, objects), "-lm"])])
 
 
@@ -192,7 +190,7 @@ def export_fmu(model_or_compiled, path, fmi_version: int = 2, fmu_type: str = "m
         bindir = work / "binaries" / plat
         bindir.mkdir(parents=True)
         so = bindir / f"{identifier}.so"
-        _build_binary(cc_path, optimization, src, sources, runtime_files, work / "obj", so)
+        _build_binary(cc_path, optimization, src, sources, work / "obj", so)
         timings["cc"] = _time.perf_counter() - t0
         (work / "modelDescription.xml").write_bytes(
             model_description(md, identifier, token, sources, GENERATION_TOOL))

@@ -1,0 +1,108 @@
+"""FMU benchmark: export time and fmpy simulation time of each FMU kind against the
+in-process simulation of the same model.
+
+For each MSL model in models/msl (First, PID_Controller, DCPM_CurrentControlled,
+DoublePendulum, Fourbar1 when present): the in-process compile and simulation times
+(acausal.simulate, best of 3), then for each kind (FMI 2.0 / 3.0, Model Exchange /
+Co-Simulation) the export time (FMU generation: analysis + CasADi C generation; C compile:
+gcc -O1 with a cold object cache, then with the runtime cached as on a second export) and
+fmpy.simulate_fmu's time (extract, load, instantiate, simulate with the model's output
+interval, best of 3), printed with the ratio FMU / in-process simulation.
+Model Exchange runs use fmpy's CVode; Co-Simulation runs the FMU's own integrator.
+
+Run: python bench/bench_fmu.py [MODEL ...]
+"""
+from __future__ import annotations
+
+import importlib.util
+import os
+import shutil
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+from fmpy import simulate_fmu
+
+from acausal.compiler.pipeline import compile_model
+from acausal.fmu import export_fmu
+from acausal.simulate import simulate
+
+REPO = Path(__file__).resolve().parents[1]
+MODELS = ["First", "PID_Controller", "DCPM_CurrentControlled", "DoublePendulum", "Fourbar1"]
+KINDS = [(2, "me"), (2, "cs"), (3, "me"), (3, "cs")]
+REPEAT = 3
+
+
+def load(name):
+    path = REPO / "models" / "msl" / f"{name}.py"
+    if not path.is_file():
+        return None
+    spec = importlib.util.spec_from_file_location(f"bench_fmu_{name}", path)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return getattr(mod, name)
+
+
+def best(f, n=REPEAT):
+    times, out = [], None
+    for _ in range(n):
+        t0 = time.perf_counter()
+        out = f()
+        times.append(time.perf_counter() - t0)
+    return min(times), out
+
+
+def main(names):
+    work = Path(tempfile.mkdtemp(prefix="bench-fmu-"))
+    cold_cache = work / "cache"
+    rows = []
+    try:
+        for name in names:
+            model = load(name)
+            if model is None:
+                print(f"{name}: models/msl/{name}.py does not exist, skipped")
+                continue
+            t0 = time.perf_counter()
+            compiled = compile_model(model)
+            t_compile = time.perf_counter() - t0
+            exp = compiled.experiment
+            try:
+                t_sim, res = best(lambda: simulate(compiled))
+                ok = res.status in ("ok", "terminated")
+            except Exception as e:     # noqa: BLE001 - report and go on
+                print(f"{name}: in-process simulation failed ({type(e).__name__}), skipped")
+                continue
+            if not ok:
+                print(f"{name}: in-process simulation {res.status}, skipped")
+                continue
+            print(f"\n{name}: compile {t_compile * 1e3:.0f} ms, in-process simulation "
+                  f"{t_sim * 1e3:.1f} ms (stop {exp.stop_time:g} s, interval "
+                  f"{exp.interval or (exp.stop_time - exp.start_time) / 500:g} s)")
+            print(f"  {'kind':10s} {'generate':>9s} {'cc cold':>9s} {'cc warm':>9s} "
+                  f"{'fmpy sim':>10s} {'ratio':>7s}")
+            for version, kind in KINDS:
+                path = work / f"{name}_{version}{kind}.fmu"
+                shutil.rmtree(cold_cache, ignore_errors=True)
+                os.environ["XDG_CACHE_HOME"] = str(cold_cache)
+                cold = export_fmu(compiled, path, version, kind, info=True)
+                warm = export_fmu(compiled, path, version, kind, info=True)
+                interval = exp.interval or (exp.stop_time - exp.start_time) / 500
+                t_fmu, _ = best(lambda: simulate_fmu(str(path), output_interval=interval,
+                                                     output=[]))
+                label = f"FMI{version} {kind.upper()}"
+                print(f"  {label:10s} {cold.timings['generate'] * 1e3:7.0f}ms "
+                      f"{cold.timings['cc']:8.2f}s {warm.timings['cc']:8.2f}s "
+                      f"{t_fmu * 1e3:8.1f}ms {t_fmu / t_sim:7.2f}")
+                rows.append((name, label, cold.timings["generate"], cold.timings["cc"],
+                             warm.timings["cc"], t_fmu, t_fmu / t_sim))
+    finally:
+        os.environ.pop("XDG_CACHE_HOME", None)
+        shutil.rmtree(work, ignore_errors=True)
+    if rows:
+        print("\nratio = fmpy simulation time of the FMU / in-process simulation time")
+    return rows
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:] or MODELS)

@@ -1,0 +1,175 @@
+"""Parameters in FMUs: a parameter set through fmpy's start_values changes the result as it
+does in-process (bound parameters recomputed, initial equations with parameters honoured);
+invalid values (declared min/max/nonzero, a component's validate()) are rejected with an
+error; calculated parameters and constants cannot be set; fixed parameters cannot change
+after initialisation; a tunable parameter changed between co-simulation steps takes effect;
+start values of states are start values of the FMU."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from fmpy import read_model_description
+
+from acausal.result.compare import compare
+from acausal.simulate import simulate
+from fmu_helpers import (KIND_IDS, KINDS, SimulationFailed, load_msl_model, ok,
+                         simulate_fresh_many, to_result)
+from fmu_models import BouncingBall, BoundParameters, InputLag
+
+OSC = ["osc.s", "osc.v", "osc.d"]
+
+
+@pytest.mark.parametrize("params", [{"c": 10.0, "zeta": 0.3}, {"s0": -0.5, "m": 2.0}],
+                         ids=["bound", "initial-equation"])
+def test_parameter_changes_the_result_as_in_process(params, build_fmu, tmp_path):
+    ref = simulate(BoundParameters, parameters=params)
+    default = simulate(BoundParameters)
+    fmus = [build_fmu("BoundParameters", BoundParameters, *k) for k in KINDS]
+    jobs = [dict(fmu=f, output=OSC, start_values=params, output_interval=0.003) for f in fmus]
+    for kind, arr in zip(KIND_IDS, simulate_fresh_many(jobs, tmp_path)):
+        res = to_result(ok(arr), OSC)
+        report = compare(ref, res, rel=2e-3, signals=OSC)
+        assert report.passed, f"{kind}:\n{report}"
+        assert not compare(default, res, rel=2e-3, signals=OSC).passed, kind
+
+
+def test_msl_parameter_change_as_in_process(build_fmu, tmp_path):
+    model = load_msl_model("PID_Controller")
+    params = {"driveAngle": 1.0, "PI.Ti": 0.2}
+    signals = ["inertia1.w", "PI.I.y", "spring.phi_rel"]
+    ref = simulate(model, parameters=params)
+    jobs = [dict(fmu=build_fmu("PID_Controller", model, *k), output=signals,
+                 start_values=params, output_interval=0.0008) for k in KINDS]
+    for kind, arr in zip(KIND_IDS, simulate_fresh_many(jobs, tmp_path)):
+        report = compare(ref, to_result(ok(arr), signals), rel=2e-3, signals=signals)
+        assert report.passed, f"{kind}:\n{report}"
+
+
+@pytest.mark.parametrize("params,message", [
+    ({"zeta": 3.0}, "zeta <= 2"),            # declared max
+    ({"m": 0.0}, "m != 0"),                  # declared nonzero
+    ({"c": -1.0}, "c >= 0"),                 # declared min
+])
+def test_invalid_values_are_rejected(params, message, build_fmu, tmp_path):
+    jobs = [dict(fmu=build_fmu("BoundParameters", BoundParameters, *k), output=OSC,
+                 start_values=params, logger=None) for k in KINDS]
+    for kind, r in zip(KIND_IDS, simulate_fresh_many(jobs, tmp_path)):
+        assert isinstance(r, SimulationFailed), kind
+        assert "status 3" in str(r), (kind, str(r))
+
+
+def test_validate_checks_are_compiled_into_the_fmu(build_fmu):
+    """LimPID.validate() requires Ti > 0 (integral part) and yMax >= yMin: traced at export
+    into checks of the FMU; a value that fails them is rejected by fmi2SetReal."""
+    from fmpy import extract
+    from fmpy.fmi2 import FMU2Slave
+    from fmpy.fmi1 import FMICallException
+    model = load_msl_model("PID_Controller")
+    fmu = build_fmu("PID_Controller", model, 2, "cs")
+    md = read_model_description(str(fmu))
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    folder = extract(str(fmu))
+    for name, value in [("PI.Ti", -0.1), ("PI.yMax", -20.0), ("PI.k", 0.0)]:
+        s = FMU2Slave(guid=md.guid, unzipDirectory=folder,
+                      modelIdentifier=md.coSimulation.modelIdentifier)
+        s.instantiate()
+        with pytest.raises(FMICallException):
+            s.setReal([vr[name]], [value])
+        s.freeInstance()
+    # an accepted value still works
+    s = FMU2Slave(guid=md.guid, unzipDirectory=folder,
+                  modelIdentifier=md.coSimulation.modelIdentifier)
+    s.instantiate()
+    s.setReal([vr["PI.Ti"]], [0.3])
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    s.doStep(0.0, 0.01)
+    s.terminate()
+    s.freeInstance()
+
+
+def test_variabilities(build_fmu):
+    md = read_model_description(str(build_fmu("BoundParameters", BoundParameters, 2, "me")))
+    v = {x.name: x for x in md.modelVariables}
+    # s0 enters only the initial equation: fixed; c and m enter the dynamics: tunable
+    assert (v["s0"].causality, v["s0"].variability) == ("parameter", "fixed")
+    assert (v["c"].causality, v["c"].variability) == ("parameter", "tunable")
+    assert (v["zeta"].causality, v["zeta"].variability) == ("parameter", "tunable")
+    # osc.d = 2 zeta sqrt(c m): a calculated parameter depending on them
+    assert v["osc.d"].causality == "calculatedParameter"
+    init = {u.variable.name: sorted(d.name for d in u.dependencies) for u in md.initialUnknowns}
+    assert init["osc.d"] == ["c", "m", "zeta"]
+    assert v["osc.s"].initial == "calculated" and "s0" in init["osc.s"]
+    assert v["osc.v"].initial == "exact" and float(v["osc.v"].start) == 0.0
+    pid = read_model_description(str(build_fmu("PID_Controller",
+                                               load_msl_model("PID_Controller"), 2, "me")))
+    pv = {x.name: x for x in pid.modelVariables}
+    # PI.Td enters no equation of a PI controller: a constant, not a parameter
+    assert (pv["PI.Td"].causality, pv["PI.Td"].variability) == ("local", "constant")
+    # xi_start is a start value (initialisation only)
+    assert pv["PI.xi_start"].variability == "fixed"
+
+
+def _slave(fmu):
+    from fmpy import extract
+    from fmpy.fmi2 import FMU2Slave
+    md = read_model_description(str(fmu))
+    s = FMU2Slave(guid=md.guid, unzipDirectory=extract(str(fmu)),
+                  modelIdentifier=md.coSimulation.modelIdentifier)
+    return md, {v.name: v.valueReference for v in md.modelVariables}, s
+
+
+def test_tunable_parameter_between_steps_and_fixed_rejected(build_fmu):
+    """InputLag with u = 1 (gain k applies): x = k (1 - exp(-t/T)); k changes from 2 to 3 at
+    t = 0.5, then x = 3 + (x(0.5) - 3) exp(-(t - 0.5)/T). T is tunable too, but the start
+    value of x cannot change after initialisation."""
+    from fmpy.fmi1 import FMICallException
+    md, vr, s = _slave(build_fmu("InputLag", InputLag, 2, "cs"))
+    s.instantiate()
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.setReal([vr["u"]], [1.0])
+    s.exitInitializationMode()
+    t, h, T = 0.0, 0.01, 0.2
+    xs = []
+    while t < 1.0 - 1e-9:
+        if abs(t - 0.5) < 1e-9:
+            s.setReal([vr["k"]], [3.0])
+        s.doStep(t, h)
+        t += h
+        xs.append((t, s.getReal([vr["x"]])[0]))
+    t_arr, x_arr = np.array(xs).T
+    x05 = 2 * (1 - np.exp(-0.5 / T))
+    expect = np.where(t_arr <= 0.5 + 1e-9, 2 * (1 - np.exp(-t_arr / T)),
+                      3 + (x05 - 3) * np.exp(-(t_arr - 0.5) / T))
+    assert np.max(np.abs(x_arr - expect)) < 1e-5
+    with pytest.raises(FMICallException):
+        s.setReal([vr["x"]], [0.0])          # a start value after initialisation
+    s.freeInstance()
+    md, vr, s = _slave(build_fmu("BoundParameters", BoundParameters, 2, "cs"))
+    s.instantiate()
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    s.doStep(0.0, 0.01)
+    with pytest.raises(FMICallException):
+        s.setReal([vr["s0"]], [1.0])         # fixed: enters the initialisation only
+    s.freeInstance()
+    md, vr, s = _slave(build_fmu("BoundParameters", BoundParameters, 2, "cs"))
+    s.instantiate()
+    with pytest.raises(FMICallException):
+        s.setReal([vr["osc.d"]], [1.0])      # calculated parameter
+    s.freeInstance()
+
+
+def test_state_start_value_is_settable(build_fmu, tmp_path):
+    jobs = [dict(fmu=build_fmu("BouncingBall", BouncingBall, *k), output=["h", "v"],
+                 start_values={"h": 2.0}, output_interval=0.005) for k in KINDS]
+    g = 9.81
+    t1 = np.sqrt(2 * 2.0 / g)
+    for kind, arr in zip(KIND_IDS, simulate_fresh_many(jobs, tmp_path)):
+        arr = ok(arr)
+        t = arr["time"]
+        before = t < t1 - 0.01
+        assert np.allclose(arr["h"][before], 2.0 - g * t[before] ** 2 / 2, atol=1e-6), kind
