@@ -10,9 +10,11 @@ the defaults. The FMU evaluates the recorded comparisons for the values it is gi
 of them has another outcome, the check would take another path (typically the one that
 raises), and the FMU rejects the values with an error naming the check.
 
-A check that does something the tracer cannot follow (converting a parameter to a Python
-float, a numpy function without an object implementation) makes the parameters it read
-constants of the FMU: they cannot be changed, so no unchecked value gets in.
+A check that fails on traced numbers (a numpy function without an object implementation,
+``np.linalg.eigvalsh``) runs again on plain numbers; if it fails there too, the parameters it
+read become constants of the FMU (no unchecked value gets in). A check that converts a parameter to a Python float (``np.asarray(value("r"),
+dtype=float)``) goes on with the default value. In both cases what the check then tests is
+not part of the FMU, and the export reports those parameters in its warnings.
 """
 from __future__ import annotations
 
@@ -96,7 +98,9 @@ class Traced:
         return bool(TracedBool(self.v != 0, ca.ne(self.e, 0), self.rec, "!= 0"))
 
     def __float__(self):
-        raise _Opaque("float()")
+        # the check continues with plain numbers: what it does with them is not recorded
+        self.rec.opaque(self)
+        return self.v
 
     def __int__(self):
         raise _Opaque("int()")
@@ -121,8 +125,7 @@ class TracedBool:
         self.op = op
 
     def __bool__(self):
-        self.rec.record(self.e, self.v)
-        return self.v
+        return self.rec.record(self.e, self.v)
 
     def __invert__(self):
         return TracedBool(not self.v, ca.logic_not(self.e), self.rec, "not")
@@ -140,24 +143,68 @@ class TracedBool:
     __rand__ = __and__
     __ror__ = __or__
 
+    def _other(self, o):
+        if isinstance(o, TracedBool):
+            return o.v, o.e
+        if isinstance(o, (bool, np.bool_, int, float, np.integer, np.floating)):
+            return bool(o), SX(float(bool(o)))
+        return None
+
+    def __eq__(self, o):
+        other = self._other(o)
+        if other is None:
+            return NotImplemented
+        return TracedBool(self.v == other[0], ca.eq(self.e, other[1]), self.rec, "==")
+
+    def __ne__(self, o):
+        other = self._other(o)
+        if other is None:
+            return NotImplemented
+        return TracedBool(self.v != other[0], ca.ne(self.e, other[1]), self.rec, "!=")
+
+    __hash__ = None
+
+    def __float__(self):
+        return float(self.rec.record(self.e, self.v))
+
+    def __int__(self):
+        return int(self.rec.record(self.e, self.v))
+
+    __index__ = __int__
+
 
 class _Recorder:
-    def __init__(self):
+    """Collects the comparisons whose truth value a check asks for. With ``forced`` the
+    first len(forced) of them take the given outcomes instead of their values at the
+    defaults (to explore the other branches of a check)."""
+
+    def __init__(self, forced=()):
         self.guards = []       # (expr, outcome, where)
         self.where = ""
+        self.numeric: set[str] = set()    # parameters a check converted to plain numbers
+        self.forced = list(forced)
+
+    def opaque(self, traced):
+        self.numeric.update(s.name() for s in ca.symvar(traced.e))
 
     def record(self, expr, outcome):
         e = SX(expr)
         if e.is_constant():
-            return
+            return bool(outcome)
+        k = len(self.guards)
+        if k < len(self.forced):
+            outcome = self.forced[k]
         self.guards.append((e, bool(outcome), self.where))
+        return bool(outcome)
 
 
 def trace_parameter_checks(compiled, psym: dict):
     """Guards of a compiled model's parameter checks.
 
     psym: {parameter element name: SX symbol of p}. Returns (guard expressions, outcomes at
-    the defaults as 1.0/0.0, texts, names of parameters whose checks could not be traced).
+    the defaults as 1.0/0.0, texts, names of parameters whose checks could not be traced,
+    names of parameters that a check converted to plain numbers: what it checked with those
+    numbers holds for the exported values only).
     """
     tree = compiled.tree
     values = tree.values
@@ -186,43 +233,119 @@ def trace_parameter_checks(compiled, psym: dict):
             if d.nonzero:
                 rec.where = f"{ename} != 0"
                 rec.record(ca.ne(e, 0), v != 0)
-    # validate() of every component, traced
+    # validate() of every component: the paths through it that end without an error
+    numeric: set[str] = set()
+    checks = []          # (validity expression, [(expression of a raising path, message)])
     for c in tree.components:
         if "validate" not in _own_methods(type(c)):
             continue
-        read: list[str] = []
+        where = f"{c.full_name() or type(c).__name__}.validate()"
+        explored = _explore(c, tree, values, expr_of, where)
+        if explored is None:
+            read: list[str] = []
+            try:                   # on plain numbers: settable, this check not compiled
+                c.validate(lambda local, c=c: _plain_value(tree, c, local, read))
+                numeric.update(n for n in read if n in psym)
+            except Exception:      # noqa: BLE001
+                unchecked.update(read)
+            continue
+        valid, raising, names = explored
+        numeric.update(names)
+        if valid is not None:
+            checks.append((where, valid, raising))
+    guards, expect, texts = [], [], []
+    for e, outcome, where in rec.guards:
+        guards.append(e)
+        expect.append(1.0 if outcome else 0.0)
+        texts.append(where)
+    for where, valid, raising in checks:
+        j = len(guards)
+        guards.append(valid)
+        expect.append(1.0)
+        texts.append(where)
+        for e, message in raising:
+            guards.append(e)
+            expect.append(-1.0 - j)          # explains check j when it fails
+            texts.append(f"{where}: {message}")
+    return guards, expect, texts, unchecked, (rec.numeric | numeric) - unchecked
 
-        def value(local, c=c, read=read):
+
+MAX_PATHS = 64
+
+
+def _explore(c, tree, values, expr_of, where):
+    """All paths through c.validate(): branch outcomes of the traced comparisons, forced one
+    by one to the other side. Returns (expression true where some path ends without an
+    error, [(expression of a path that raises, its message)], parameters converted to
+    numbers on the valid paths), (None, ...) when every path is valid, or None when the
+    default path cannot be traced."""
+    from acausal.lang.component import ModelError
+    valid_paths, raising, numeric = [], [], set()
+    stack = [[]]
+    runs = 0
+    while stack:
+        forced = stack.pop()
+        runs += 1
+        if runs > MAX_PATHS:
+            return None
+        rec = _Recorder(forced)
+        rec.where = where
+
+        def value(local, c=c, rec=rec):
             if local in c._structural:
                 return c._structural[local]
-            full = c.full_name(local)
-            p = tree.parameters.get(full)
+            p = tree.parameters.get(c.full_name(local))
             if p is None:
                 raise KeyError(f"{c.full_name()} has no parameter {local}")
-            names = [e[0] for e in p.elements]
-            read.extend(names)
-            arr = [Traced(values[n], expr_of(n), rec) for n in names]
+            arr = [Traced(values[e[0]], expr_of(e[0]), rec) for e in p.elements]
             if p.shape == ():
                 return arr[0]
             out = np.empty(len(arr), dtype=object)
             out[:] = arr
             return out.reshape(p.shape)
 
-        n_before = len(rec.guards)
-        rec.where = f"{c.full_name() or type(c).__name__}.validate()"
         try:
             c.validate(value)
-        except Exception:          # noqa: BLE001 - anything the tracer cannot follow
-            del rec.guards[n_before:]
-            unchecked.update(read)
-    guards, expect, texts = [], [], []
-    for e, outcome, where in rec.guards:
-        guards.append(e)
-        expect.append(1.0 if outcome else 0.0)
-        if where.endswith(".validate()"):
-            where = f"{where}: {str(e)[:160]}"
-        texts.append(where)
-    return guards, expect, texts, unchecked
+            outcome, message = True, ""
+        except ModelError as e:
+            outcome = False
+            message = getattr(e, "problem", None) or str(e)
+            if getattr(e, "parameter", None):
+                message = f"{e.parameter} {message}"
+        except Exception as e:  # noqa: BLE001
+            if not forced:
+                return None        # the default path itself cannot be traced
+            outcome, message = False, f"{type(e).__name__} in the check"
+        path = rec.guards
+        if outcome:
+            valid_paths.append(path)
+            numeric |= rec.numeric
+        else:
+            raising.append((path, message))
+        for i in range(len(forced), len(path)):
+            stack.append([o for _, o, _ in path[:i]] + [not path[i][1]])
+    if not raising:
+        return (None, [], numeric)
+
+    def conj(path):
+        e = SX(1)
+        for g, o, _ in path:
+            e = ca.logic_and(e, g if o else ca.logic_not(g))
+        return e
+
+    valid = SX(0)
+    for path in valid_paths:
+        valid = ca.logic_or(valid, conj(path))
+    return (valid, [(conj(p), m) for p, m in raising], numeric)
+
+
+def _plain_value(tree, c, local, read):
+    if local in c._structural:
+        return c._structural[local]
+    p = tree.parameters[c.full_name(local)]
+    read.extend(e[0] for e in p.elements)
+    arr = np.array([tree.values[e[0]] for e in p.elements])
+    return float(arr[0]) if p.shape == () else arr.reshape(p.shape)
 
 
 def _own_methods(cls):

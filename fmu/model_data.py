@@ -122,6 +122,7 @@ class ModelData:
         self.fv = compiled.flat.variables
         self._parameters()
         self._initial_system()
+        self._divisor_guards()
         self._events()
         self._functions()
         self._tunability()
@@ -166,8 +167,28 @@ class ModelData:
                 self.p_decl[ename] = pinst.decl
         self.pi_default = [float(em.p_values[k]) for k in self.pi_idx]
         # parameter checks (declared min/max/nonzero and validate()) as expressions of p
-        self.guards, self.guard_expect, self.guard_text, self.unchecked = \
+        self.guards, self.guard_expect, self.guard_text, self.unchecked, numeric = \
             trace_parameter_checks(self.compiled, dict(zip(em.p_names, em.p)))
+        numeric = sorted(n for n in numeric if n in p_index)
+        if numeric:
+            self.warnings.append("parameter checks that compute with plain numbers hold for "
+                                 "the exported values only: " + ", ".join(numeric[:12]) +
+                                 (" ..." if len(numeric) > 12 else ""))
+
+    def _divisor_guards(self):
+        """Explicit solutions chosen at compile time divide by parameter expressions (the
+        compiler's ``divisors``): values that make one zero are refused, as in-process."""
+        seen = set()
+        for sorted_system in (self.compiled.sorted, self.ini.sorted):
+            for J, v, eq in getattr(sorted_system, "divisors", []) or []:
+                key = str(J)
+                if key in seen:
+                    continue
+                seen.add(key)
+                self.guards.append(ca.ne(SX(J), 0))
+                self.guard_expect.append(1.0)
+                self.guard_text.append(f"{eq} is solved for {v.name()} by dividing by {J}"
+                                       f" (give other values when the model is compiled)")
 
     # --- initial system with symbolic start values -----------------------------------------
     def _initial_system(self):
@@ -195,7 +216,7 @@ class ModelData:
                 am2 = dataclasses.replace(am, variables=new_vars)
                 red2 = dataclasses.replace(reduced, alias=am2)
                 with active_table(comp.tree.table):
-                    ini = build_initial_system(red2, frozenset(reduced.discrete))
+                    ini = build_initial_system(red2, self._explicit_solver())
             except Exception as e:      # keep the compiler's own initial system
                 self.warnings.append(f"start values are not settable ({type(e).__name__}: {e})")
                 ini = None
@@ -216,6 +237,20 @@ class ModelData:
                 self.start_values.append(0.0 if v is None or v.start is None else float(v.start))
                 self.start_syms.append(SX.sym(f"start({n})"))
         self.start_index = {n: k for k, n in enumerate(self.start_names)}
+
+    def _explicit_solver(self):
+        """The compiler's decision rule for explicit solutions, with the compiled values
+        (the same rule compile_model used for its initial system)."""
+        reduced = self.compiled.reduced
+        try:
+            from acausal.compiler.sort_tear import ExplicitSolver
+        except ImportError:          # a compiler without it takes the set of modes
+            return frozenset(reduced.discrete)
+        import inspect
+        kwargs = {"values": self.compiled.tree.values}
+        if "modes" in inspect.signature(ExplicitSolver).parameters:
+            kwargs["modes"] = frozenset(reduced.discrete)
+        return ExplicitSolver(**kwargs)
 
     # --- events -------------------------------------------------------------------------
     def _events(self):

@@ -214,15 +214,27 @@ static int run_fn(acm_inst *m, int fn, double t, const double *x, const double *
 
 /* --- parameters -------------------------------------------------------------------------- */
 
+/* p from the independent parameters (no checks) */
+static int bind_parameters(acm_inst *m)
+{
+    const double *a[1];
+    double *r[1];
+    a[0] = m->pi;
+    r[0] = m->p;
+    return acm_call(m, ACM_F_PBIND, a, 1, r, 1);
+}
+
+/* p from the independent parameters, then the parameter checks of the model. The checks run
+ * where the values are used (exiting Initialization Mode, the first step or event after a
+ * tunable parameter changed), not in the setter: values set one after another may pass
+ * through combinations that are invalid on the way to a valid one. */
 int acm_update_parameters(acm_inst *m)
 {
     const acm_model_t *M = m->M;
     const double *a[1];
     double *r[1];
     int k;
-    a[0] = m->pi;
-    r[0] = m->p;
-    if (acm_call(m, ACM_F_PBIND, a, 1, r, 1)) return ACM_ERROR;
+    if (bind_parameters(m)) return ACM_ERROR;
     for (k = 0; k < M->np; k++)
         if (!isfinite(m->p[k])) {
             acm_log(m, ACM_ERROR, "logStatusError", "parameter %s = %g is not finite",
@@ -233,13 +245,26 @@ int acm_update_parameters(acm_inst *m)
         a[0] = m->p;
         r[0] = m->guard;
         if (acm_call(m, ACM_F_GUARD, a, 1, r, 1)) return ACM_ERROR;
-        for (k = 0; k < M->nguard; k++)
-            if ((m->guard[k] > 0.5) != (M->guard_expect[k] > 0.5)) {
+        /* guard_expect: 1 or 0, the outcome a check must have; -1-j: a path through the
+         * component check j that ends in an error (its message explains j's failure) */
+        for (k = 0; k < M->nguard; k++) {
+            int j;
+            const char *why = NULL;
+            if (M->guard_expect[k] < 0) continue;
+            if ((m->guard[k] > 0.5) == (M->guard_expect[k] > 0.5)) continue;
+            for (j = 0; j < M->nguard; j++)
+                if (M->guard_expect[j] == -1.0 - k && m->guard[j] > 0.5) {
+                    why = M->guard_text[j];
+                    break;
+                }
+            if (why)
+                acm_log(m, ACM_ERROR, "logStatusError", "invalid parameter values: %s", why);
+            else
                 acm_log(m, ACM_ERROR, "logStatusError",
                         "invalid parameter values: the check '%s' %s", M->guard_text[k],
                         M->guard_expect[k] > 0.5 ? "fails" : "changes its outcome");
-                return ACM_ERROR;
-            }
+            return ACM_ERROR;
+        }
     }
     m->p_valid = 1;
     return ACM_OK;
@@ -868,7 +893,7 @@ int acm_get_real(acm_inst *m, const unsigned *vr, size_t n, double *v, int expec
         case ACM_VK_TIME: v[i] = m->t; break;
         case ACM_VK_PARAM: v[i] = m->pi[idx]; break;
         case ACM_VK_CPARAM:
-            if (!m->p_valid && acm_update_parameters(m)) return ACM_ERROR;
+            if (!m->p_valid && bind_parameters(m)) return ACM_ERROR;
             v[i] = m->p[idx];
             break;
         case ACM_VK_VAR:
@@ -951,12 +976,7 @@ int acm_set_real(acm_inst *m, const unsigned *vr, size_t n, const double *v, int
             }
             if (old == v[i]) break;
             m->pi[idx] = v[i];
-            if (acm_update_parameters(m)) {
-                m->pi[idx] = old;
-                acm_log(m, ACM_ERROR, "logStatusError", "%s = %g rejected", M->vr_name[r], v[i]);
-                acm_update_parameters(m);
-                return ACM_ERROR;
-            }
+            m->p_valid = 0;
             if (before_init) m->initialized = 0;
             else m->params_dirty = 1;
             acm_invalidate(m);

@@ -8,7 +8,8 @@ from __future__ import annotations
 
 import casadi as ca
 
-from acausal import (Boolean, Component, Experiment, Model, Parameter, RealInput, RealOutput, Variable,
+from acausal import (Boolean, Component, Experiment, Model, Parameter, ParameterError, RealInput,
+                     RealOutput, Variable,
                      der, if_else, logical_and, logical_not, logical_or, pre, reinit,
                      terminate, time, when)
 
@@ -146,5 +147,34 @@ class BoundParameters(Model):
         return [self.osc.s == self.s0]
 
 
+class Drop(Component):
+    """y = V * tanh(u / I): a drop V > 0 needs I > 0 (validate), V = 0 is no drop."""
+    V = Parameter(0.0)
+    I = Parameter(0.0)
+    u = Variable()
+    y = Variable()
+
+    def validate(self, value):
+        if value("V") > 0 and not value("I") > 0:
+            raise ParameterError(self, "I", "must be > 0 when V > 0")
+        if value("V") < 0:
+            raise ParameterError(self, "V", "must be >= 0")
+
+    def equations(self):
+        return [self.y == self.V * ca.tanh(self.u / ca.fmax(self.I, 1e-12))]
+
+
+class CheckedDrop(Model):
+    """A check with branches (Drop.validate): the FMU accepts values that take another
+    branch without an error and rejects those that end in one."""
+    experiment = Experiment(stop_time=1.0, interval=0.01)
+
+    def build(self):
+        self.drop = Drop()
+
+    def equations(self):
+        return [self.drop.u == ca.sin(2 * ca.pi * time)]
+
+
 MODELS = {m.__name__: m for m in (BouncingBall, DiodeRC, InputLag, InputLagOfTime, Terminating,
-                                   Hysteresis, BoundParameters)}
+                                   Hysteresis, BoundParameters, CheckedDrop)}

@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 from fmpy.validation import validate_fmu
 
+from acausal.result import Result
 from acausal.result.compare import compare
 from acausal.simulate import simulate
 from fmu_helpers import KIND_IDS, KINDS, ok, simulate_fresh_many, to_result
@@ -21,13 +22,35 @@ CASES = {
 }
 
 
+def diode_rc_reference():
+    """DiodeRC by scipy: the diode current from brentq at every right-hand side."""
+    from scipy.integrate import solve_ivp
+    from scipy.optimize import brentq
+    R, C, Rl, Is, Vt, A = 2.0, 0.2, 5.0, 1e-3, 0.1, 2.0
+
+    def current(t, v):
+        vs = A * np.sin(3 * t)
+        return brentq(lambda i: i - Is * (np.exp((vs - v - R * i) / Vt) - 1),
+                      -Is - 1e-12, (abs(vs) + abs(v)) / R + 1.0, xtol=1e-15, rtol=1e-14)
+
+    t = np.linspace(0, 2.0, 1001)
+    sol = solve_ivp(lambda t, y: [(current(t, y[0]) - y[0] / Rl) / C], (0, 2.0), [0.0],
+                    t_eval=t, rtol=1e-10, atol=1e-12, method="LSODA")
+    v = sol.y[0]
+    i = np.array([current(tk, vk) for tk, vk in zip(t, v)])
+    vd = A * np.sin(3 * t) - v - R * i
+    return Result(t, ["v", "i", "vd"], np.column_stack([v, i, vd]))
+
+
 @pytest.fixture(scope="module")
 def in_process():
+    """The reference of each case: the in-process simulation (DiodeRC: scipy)."""
     cache = {}
 
     def get(name):
         if name not in cache:
-            cache[name] = simulate(CASES[name][0])
+            cache[name] = diode_rc_reference() if name == "DiodeRC" else \
+                simulate(CASES[name][0])
         return cache[name]
     return get
 

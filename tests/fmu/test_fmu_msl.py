@@ -19,11 +19,7 @@ MSL = ["First", "PID_Controller", "DCPM_CurrentControlled", "DoublePendulum", "F
 
 #: models the in-process simulation does not reproduce yet (tests/msl marks them xfail):
 #: their FMUs cannot either
-IN_PROCESS_FAILS = {
-    "Fourbar1": "the in-process simulation fails too (compiler, sort_tear: explicit solution "
-                "through a zero pivot at phi = 0 -> NaN at the first right-hand side; "
-                "tests/msl/test_multibody_examples.py marks it xfail)",
-}
+IN_PROCESS_FAILS: dict[str, str] = {}
 
 
 def _tube_param(name):

@@ -60,7 +60,9 @@ def test_invalid_values_are_rejected(params, message, build_fmu, tmp_path):
 
 def test_validate_checks_are_compiled_into_the_fmu(build_fmu):
     """LimPID.validate() requires Ti > 0 (integral part) and yMax >= yMin: traced at export
-    into checks of the FMU; a value that fails them is rejected by fmi2SetReal."""
+    into checks of the FMU; values that fail them are rejected when they are used (leaving
+    Initialization Mode), so that values set one by one may pass through invalid
+    combinations."""
     from fmpy import extract
     from fmpy.fmi2 import FMU2Slave
     from fmpy.fmi1 import FMICallException
@@ -73,8 +75,11 @@ def test_validate_checks_are_compiled_into_the_fmu(build_fmu):
         s = FMU2Slave(guid=md.guid, unzipDirectory=folder,
                       modelIdentifier=md.coSimulation.modelIdentifier)
         s.instantiate()
+        s.setReal([vr[name]], [value])     # checked where the values are used:
+        s.setupExperiment(startTime=0.0)
+        s.enterInitializationMode()
         with pytest.raises(FMICallException):
-            s.setReal([vr[name]], [value])
+            s.exitInitializationMode()
         s.freeInstance()
     # an accepted value still works
     s = FMU2Slave(guid=md.guid, unzipDirectory=folder,
@@ -173,3 +178,71 @@ def test_state_start_value_is_settable(build_fmu, tmp_path):
         t = arr["time"]
         before = t < t1 - 0.01
         assert np.allclose(arr["h"][before], 2.0 - g * t[before] ** 2 / 2, atol=1e-6), kind
+
+
+def test_checks_with_branches(build_fmu, tmp_path):
+    """Drop.validate(): V > 0 needs I > 0; V < 0 is invalid. The defaults (V = 0, I = 0)
+    take one branch; V = 1, I = 0.5 another that is valid (accepted, result as in-process);
+    V = 1, I = 0 and V = -1 end in an error (rejected with the check's message)."""
+    from fmu_models import CheckedDrop
+    good = {"drop.V": 1.0, "drop.I": 0.5}
+    ref = simulate(CheckedDrop, parameters=good)
+    jobs = [dict(fmu=build_fmu("CheckedDrop", CheckedDrop, *k), output=["drop.y"],
+                 start_values=good, output_interval=0.01) for k in KINDS]
+    for kind, arr in zip(KIND_IDS, simulate_fresh_many(jobs, tmp_path)):
+        report = compare(ref, to_result(ok(arr), ["drop.y"]), rel=2e-3, signals=["drop.y"])
+        assert report.passed, f"{kind}:\n{report}"
+    jobs = [dict(fmu=build_fmu("CheckedDrop", CheckedDrop, 2, "cs"), output=["drop.y"],
+                 start_values=bad) for bad in ({"drop.V": 1.0}, {"drop.V": -1.0})]
+    for r in simulate_fresh_many(jobs, tmp_path):
+        assert isinstance(r, SimulationFailed) and "fmi2ExitInitializationMode" in str(r)
+
+
+def test_export_keeps_start_values_settable():
+    """The FMU's initial system is the compiler's, rebuilt with symbolic start values; the
+    export reports when it had to fall back to the compiled one (start values fixed)."""
+    from acausal.fmu import export_fmu
+    import tempfile
+    from fmu_models import Hysteresis
+    with tempfile.TemporaryDirectory() as d:
+        for model in (load_msl_model("PID_Controller"), Hysteresis, BoundParameters):
+            info = export_fmu(model, f"{d}/m.fmu", 2, "me", info=True)
+            assert not any("not settable" in w for w in info.warnings), info.warnings
+
+
+def _messages_of_rejection(fmu, values):
+    """Set `values` before initialisation, initialise; the FMU's log messages."""
+    from fmpy import extract
+    from fmpy.fmi1 import FMICallException
+    from fmpy.fmi2 import (FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE,
+                           fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE)
+    from ctypes import cast, c_void_p
+    md = read_model_description(str(fmu))
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    messages = []
+    cb = fmi2CallbackFunctions()
+    cb.logger = fmi2CallbackLoggerTYPE(
+        lambda env, name, status, cat, msg: messages.append(msg.decode()))
+    cb.allocateMemory = cast(None, fmi2CallbackAllocateMemoryTYPE)
+    cb.freeMemory = cast(None, fmi2CallbackFreeMemoryTYPE)
+    s = FMU2Slave(guid=md.guid, unzipDirectory=extract(str(fmu)),
+                  modelIdentifier=md.coSimulation.modelIdentifier)
+    s.instantiate(callbacks=cb)
+    s.setReal([vr[n] for n in values], list(values.values()))
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    with pytest.raises(FMICallException):
+        s.exitInitializationMode()
+    s.freeInstance()
+    return " | ".join(messages)
+
+
+def test_rejections_name_the_check(build_fmu):
+    from fmu_models import CheckedDrop
+    fmu = build_fmu("CheckedDrop", CheckedDrop, 2, "cs")
+    assert "drop.I must be > 0 when V > 0" in _messages_of_rejection(fmu, {"drop.V": 1.0})
+    assert "drop.V must be >= 0" in _messages_of_rejection(fmu, {"drop.V": -1.0})
+    fmu = build_fmu("BoundParameters", BoundParameters, 2, "cs")
+    assert "zeta <= 2" in _messages_of_rejection(fmu, {"zeta": 3.0})
+    pid = build_fmu("PID_Controller", load_msl_model("PID_Controller"), 2, "cs")
+    assert "PI.yMax must be >= yMin" in _messages_of_rejection(pid, {"PI.yMax": -20.0})
