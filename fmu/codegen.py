@@ -108,7 +108,7 @@ def generate_model_c(md: ModelData, token: str, identifier: str) -> str:
         (I, "ev_cross_", md.ev_cross, str),
         (S, "cross_text_", em.crossing_text, cstr),
         (I, "d_kind_", [{"condition": 0, "discrete": 1, "pre": 2, "input": 3,
-                         "special": 4}[k] for k in em.d_kinds], str),
+                         "special": 4, "lookup": 5}.get(k, 4) for k in em.d_kinds], str),
         (D, "d_start_", md.d_start, cnum),
         (I, "d_start_idx_", md.d_start_idx, str),
         (I, "cond_d_", md.cond_d, str),
@@ -127,6 +127,7 @@ def generate_model_c(md: ModelData, token: str, identifier: str) -> str:
         (S, "guard_text_", md.guard_text, cstr),
         (D, "guard_expect_", md.guard_expect, cnum),
         (S, "assert_text_", md.assert_text, cstr),
+        (I, "assert_level_", md.assert_level, str),
         (D, "start_default_", md.start_values, cnum),
         (I, "vr_kind_", [v.kind for v in md.vars], str),
         (I, "vr_index_", [v.index for v in md.vars], str),
@@ -135,6 +136,25 @@ def generate_model_c(md: ModelData, token: str, identifier: str) -> str:
         (I, "vr_input_d_", [v.input_d for v in md.vars], str),
         (I, "vr_start_", [v.start_idx for v in md.vars], str),
         (S, "vr_name_", [v.name for v in md.vars], cstr),
+    ]
+    lks = md.lookups
+    piece_off, coef_off, pieces = [0], [0], [p for lk in lks for p in lk["pieces"]]
+    coef_base = [0]
+    for lk in lks:
+        piece_off.append(piece_off[-1] + len(lk["pieces"]))
+        coef_off.append(coef_off[-1] + len(lk["coef_d"]))
+        coef_base.append(coef_base[-1] + len(lk["pieces"]) * len(lk["coef_d"]))
+    arrays += [
+        (I, "lk_t0_d_", [lk["t0_d"] for lk in lks], str),
+        (I, "lk_coef_off_", coef_off, str),
+        (I, "lk_coef_d_", [k for lk in lks for k in lk["coef_d"]], str),
+        (I, "lk_piece_off_", piece_off, str),
+        (I, "lk_coef_base_", coef_base, str),
+        (S, "lk_end_note_", [lk["end_note"] for lk in lks], cstr),
+        (D, "lk_begin_", [p[0] for p in pieces], cnum),
+        (D, "lk_next_", [p[1] for p in pieces], cnum),
+        (D, "lk_origin_", [p[2] for p in pieces], cnum),
+        (D, "lk_coef_", [c for p in pieces for c in p[3]], cnum),
     ]
     for ctype, name, values, fmt in arrays:
         parts.append(_array(ctype, name, values, fmt))

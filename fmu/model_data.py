@@ -78,7 +78,8 @@ class Var:
 
 
 VK_TIME, VK_PARAM, VK_CPARAM, VK_VAR, VK_EVIND = 0, 1, 2, 3, 4
-D_KINDS = {"condition": 0, "discrete": 1, "pre": 2, "input": 3, "special": 4}
+D_KINDS = {"condition": 0, "discrete": 1, "pre": 2, "input": 3, "special": 4,
+           "lookup": 5}
 
 # display units with known conversions (FMI: value_display = factor*value + offset)
 DISPLAY_UNITS = {
@@ -124,6 +125,7 @@ class ModelData:
         self._initial_system()
         self._divisor_guards()
         self._events()
+        self._lookups()
         self._functions()
         self._tunability()
         self._variables()
@@ -268,6 +270,40 @@ class ModelData:
             raise RuntimeError("the emitted system has a different number of conditions "
                                "and crossing functions")
 
+    # --- time tables -----------------------------------------------------------------------
+    def _lookups(self):
+        """Time tables (``EmittedSystem.lookups``): discrete values t_origin and polynomial
+        coefficients that the in-process solver takes from ``source.piece(t)`` at events.
+        The FMU gets every piece from the experiment's start to beyond its stop time
+        (twice the span), so it needs no Python; a run past the last piece is an error."""
+        em = self.em
+        exp = self.experiment
+        t_start = float(exp.start_time)
+        horizon = t_start + 2.0 * max(float(exp.stop_time) - t_start, 1.0)
+        self.lookups = []
+        for source, i_t0, idx in getattr(em, "lookups", []) or []:
+            coef_d = [k for row in idx for k in row]
+            ncoef = len(idx[0]) if idx else 0
+            pieces = []          # (begin, next, origin, coefficients)
+            t = t_start
+            end_note = "the end of the exported pieces"
+            while len(pieces) < 200000:
+                try:
+                    t0, coef, tn = source.piece(t)
+                except Exception as e:   # noqa: BLE001 - outside the table: an error there
+                    end_note = f"{type(e).__name__}: {e}"
+                    break
+                coef = np.asarray(coef, dtype=float)[:, :ncoef]
+                pieces.append((t, float(tn), float(t0), coef.ravel().tolist()))
+                if not tn > t:        # holds for this instant only (table end)
+                    end_note = "the end of the table"
+                    break
+                if not math.isfinite(tn) or tn > horizon:
+                    break
+                t = float(tn)
+            self.lookups.append(dict(t0_d=i_t0, coef_d=coef_d, pieces=pieces,
+                                     end_note=end_note))
+
     # --- generated functions --------------------------------------------------------------
     def _functions(self):
         em, ini = self.em, self.ini
@@ -330,8 +366,9 @@ class ModelData:
         jac = ca.vertcat(_dense_vec(ca.jacobian(ode, x)), _dense_vec(ca.jacobian(ode, z)),
                          _dense_vec(ca.jacobian(alg, x)))
         fn("jac", [jac])
-        fn("assert", [ca.densify(_vertcat([SX(c) for c, _, _ in em.asserts]))])
-        self.assert_text = [f"{msg} [{origin}]" for _, msg, origin in em.asserts]
+        fn("assert", [ca.densify(_vertcat([SX(a[0]) for a in em.asserts]))])
+        self.assert_text = [f"{a[1]} [{a[2] or 'the model'}]" for a in em.asserts]
+        self.assert_level = [1 if len(a) > 3 and a[3] == "warning" else 0 for a in em.asserts]
         # initial system: (zi, p, d, t, s)
         comp = ini.composed
         zi = _vertcat(comp.z)
@@ -439,7 +476,7 @@ class ModelData:
                      _vertcat([e for _, e in em.discrete_update]),
                      _vertcat([w["condition"] for w in em.whens]),
                      _vertcat([e for w in em.whens for _, e in w["reinits"] + w["assigns"]]),
-                     _vertcat([c for c, _, _ in em.asserts])]
+                     _vertcat([a[0] for a in em.asserts])]
         run_v = ca.vertcat(*run_exprs)
         init_only = [e.residual for e in am.initial_equations]
         init_only += [v.start_expr for v in am.variables.values() if v.start_expr is not None]
@@ -716,6 +753,7 @@ class ModelData:
     def sizes(self):
         em = self.em
         return dict(nx=self.nx, nz=self.nz, np=self.np, npi=len(self.pi_idx), nd=self.nd,
+                    nlookup=len(self.lookups),
                     nout=len(em.out_names), ncross=len(em.crossings),
                     nupd=len(em.discrete_update), nwhen=len(em.whens),
                     nwhenv=self.when_off[-1], npre=len(self.pre_d), nzi=self.nzi,

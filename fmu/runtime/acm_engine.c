@@ -110,6 +110,8 @@ acm_inst *acm_new(const char *name, int fmi_version, int is_cs, acm_logfn log, v
     m->z_save = zalloc(m, M->nz, sizeof(double));
     m->lit = zalloc(m, M->ncross, sizeof(double));
     m->piv = zalloc(m, imax(M->nzi, M->nz), sizeof(int));
+    m->assert_warned = zalloc(m, M->nassert, sizeof(int));
+    m->lk_active = zalloc(m, M->nlookup, sizeof(int));
     for (k = 0; k < ACM_NFN; k++) {
         acm_int a = 0, r = 0, iw = 0, w = 0;
         M->fn_work[k](&a, &r, &iw, &w);
@@ -125,7 +127,7 @@ acm_inst *acm_new(const char *name, int fmi_version, int is_cs, acm_logfn log, v
     if (!m->x || !m->z || !m->pi || !m->p || !m->d || !m->start || !m->out || !m->xdot ||
         !m->ev || !m->guard || !m->dnew || !m->dprev || !m->vals || !m->tmp || !m->tmp2 ||
         !m->cross || !m->dcross || !m->zi || !m->zi_try || !m->ri || !m->ri_try || !m->Ji ||
-        !m->x_save || !m->z_save || !m->lit || !m->piv || !m->arg || !m->res || !m->iw ||
+        !m->x_save || !m->z_save || !m->lit || !m->piv || !m->assert_warned || !m->lk_active || !m->arg || !m->res || !m->iw ||
         !m->w || (is_cs && acm_integ_alloc(m) != 0)) {
         m->magic = ACM_MAGIC;
         acm_free(m);
@@ -149,7 +151,7 @@ void acm_free(acm_inst *m)
     f(m->x); f(m->z); f(m->pi); f(m->p); f(m->d); f(m->start); f(m->out); f(m->xdot);
     f(m->ev); f(m->guard); f(m->dnew); f(m->dprev); f(m->vals); f(m->tmp); f(m->tmp2);
     f(m->cross); f(m->dcross); f(m->zi); f(m->zi_try); f(m->ri); f(m->ri_try); f(m->Ji);
-    f(m->x_save); f(m->z_save); f(m->lit); f(m->piv); f((void *)m->arg); f(m->res);
+    f(m->x_save); f(m->z_save); f(m->lit); f(m->piv); f(m->assert_warned); f(m->lk_active); f((void *)m->arg); f(m->res);
     f(m->iw); f(m->w); f(m->name);
     m->magic = 0;
     f(m);
@@ -179,6 +181,8 @@ void acm_reset(acm_inst *m)
     m->failed = 0;
     m->last_successful_time = 0.0;
     m->n_events = 0;
+    memset(m->assert_warned, 0, sizeof(int) * (size_t)(M->nassert ? M->nassert : 1));
+    for (k = 0; k < M->nlookup; k++) m->lk_active[k] = -1;
     if (m->is_cs) acm_integ_reset(m);
 }
 
@@ -399,6 +403,51 @@ static int set_pre(acm_inst *m, double *dd)
     return ACM_OK;
 }
 
+/* --- time tables ---------------------------------------------------------------------- */
+
+/* the piece of time table l that holds at t (the later one at a breakpoint), or -1 */
+static int lookup_piece(const acm_model_t *M, int l, double t)
+{
+    int lo = M->lk_piece_off[l], hi = M->lk_piece_off[l + 1] - 1, p = -1;
+    while (lo <= hi) {
+        int mid = (lo + hi) / 2;
+        if (M->lk_begin[mid] <= t) { p = mid; lo = mid + 1; }
+        else hi = mid - 1;
+    }
+    if (p < 0) return -1;
+    if (t < M->lk_next[p] || (t == M->lk_begin[p] && !(M->lk_next[p] > M->lk_begin[p])))
+        return p;
+    return -1;
+}
+
+/* d's time-table entries for the piece that holds at m->t (Simulator.update_lookups). This
+ * runs at events only: a breakpoint within 1e-12 (relative) after t is this instant (a
+ * step that ends at 1.41 and the breakpoint 0.51 + 0.9 = 1.4100000000000001 coincide),
+ * as for the relations of time. The piece chosen stays active until the next event. */
+static int update_lookups(acm_inst *m, double *dd)
+{
+    const acm_model_t *M = m->M;
+    int l, c;
+    double t_eff = m->t + 1e-12 * dmax(1.0, fabs(m->t));
+    for (l = 0; l < M->nlookup; l++) {
+        int p = lookup_piece(M, l, t_eff), n = M->lk_coef_off[l + 1] - M->lk_coef_off[l];
+        const double *coef;
+        if (p < 0) {
+            int last = M->lk_piece_off[l + 1] - 1;
+            acm_log(m, ACM_ERROR, "logStatusError", "t = %.10g: outside the time table "
+                    "exported in the FMU (pieces from t = %g to %g; after that: %s)", m->t,
+                    last >= M->lk_piece_off[l] ? M->lk_begin[M->lk_piece_off[l]] : 0.0,
+                    last >= M->lk_piece_off[l] ? M->lk_next[last] : 0.0, M->lk_end_note[l]);
+            return ACM_ERROR;
+        }
+        m->lk_active[l] = p;
+        coef = M->lk_coef + M->lk_coef_base[l] + (size_t)(p - M->lk_piece_off[l]) * n;
+        dd[M->lk_t0_d[l]] = M->lk_origin[p];
+        for (c = 0; c < n; c++) dd[M->lk_coef_d[M->lk_coef_off[l] + c]] = coef[c];
+    }
+    return ACM_OK;
+}
+
 /* the event iteration of acausal.solver.simulate.Simulator.event_iteration */
 static int event_iteration(acm_inst *m, int at_init, int *reinit_any, const char **terminate)
 {
@@ -408,6 +457,7 @@ static int event_iteration(acm_inst *m, int at_init, int *reinit_any, const char
     *reinit_any = 0;
     *terminate = NULL;
     if (set_pre(m, d)) return ACM_ERROR;
+    if (M->nlookup && update_lookups(m, d)) return ACM_ERROR;
     for (it = 0; it < ACM_MAX_EVENT_ITERATIONS; it++) {
         int changed = 0, reinit = 0;
         if (newton_alg(m, m->t, m->x, m->z, d, 0)) return ACM_ERROR;
@@ -473,11 +523,16 @@ double acm_next_time_event(acm_inst *m)
     const acm_model_t *M = m->M;
     int nc = M->ncross, k, any = 0;
     double best = INFINITY, t = m->t, scale;
-    for (k = 0; k < nc; k++) any |= M->cross_affine[k];
-    if (!any) return INFINITY;
-    if (run_fn(m, ACM_F_TCROSS, t, NULL, NULL, m->d, m->cross)) return INFINITY;
     scale = dmax(1.0, fabs(t));
     if (m->stop_defined) scale = dmax(scale, fabs(m->t_stop));
+    for (k = 0; k < M->nlookup; k++) {
+        int p = m->lk_active[k];
+        if (p >= 0 && M->lk_next[p] > t + 1e-12 * scale && M->lk_next[p] < best)
+            best = M->lk_next[p];
+    }
+    for (k = 0; k < nc; k++) any |= M->cross_affine[k];
+    if (!any) return best;
+    if (run_fn(m, ACM_F_TCROSS, t, NULL, NULL, m->d, m->cross)) return best;
     for (k = 0; k < nc; k++) {
         double g = m->cross[k], dg = m->cross[nc + k];
         if (M->cross_affine[k] && dg != 0) {
@@ -579,8 +634,9 @@ static int ini_newton(acm_inst *m, double *zi, double *nr_out, int *err)
     return nr <= tol * 1e3 * (1 + inf_norm(zi, n));
 }
 
-/* Initializer.solve: (x, z) of the initial system for the current d */
-static int ini_solve(acm_inst *m)
+/* Initializer.solve: (x, z) of the initial system for the current d; the redundant initial
+ * equations are checked once the discrete values have settled (check_redundant) */
+static int ini_solve(acm_inst *m, int check_redundant)
 {
     const acm_model_t *M = m->M;
     int n = M->nzi, ok, err, k;
@@ -641,7 +697,7 @@ static int ini_solve(acm_inst *m)
                 "residuals:%s", m->t, n, nr, buf);
         return ACM_ERROR;
     }
-    if (M->nred) {
+    if (M->nred && check_redundant) {
         double *r = m->tmp;
         double scale = 1 + inf_norm(m->zi, n);
         if (ini_fn(m, ACM_F_INIRED, m->zi, r, NULL)) return ACM_ERROR;
@@ -671,11 +727,12 @@ int acm_initialize(acm_inst *m)
         m->d[k] = M->d_start_idx[k] >= 0 ? m->start[M->d_start_idx[k]] : M->d_start[k];
     }
     m->d[M->d_lambda] = 1.0;
+    if (M->nlookup && update_lookups(m, m->d)) return ACM_ERROR;
     m->d[M->d_initial] = 1.0;
     for (it = 0; it < ACM_MAX_EVENT_ITERATIONS; it++) {
         int reinit;
         const char *term;
-        if (ini_solve(m)) return ACM_ERROR;
+        if (ini_solve(m, 0)) return ACM_ERROR;
         if (event_iteration(m, 1, &reinit, &term)) return ACM_ERROR;
         if (have_prev) {
             int same = 1;
@@ -687,8 +744,7 @@ int acm_initialize(acm_inst *m)
         have_prev = 1;
     }
     m->d[M->d_initial] = 0.0;
-    if (M->nx || M->nz)
-        if (ini_solve(m)) return ACM_ERROR;
+    if (ini_solve(m, 1)) return ACM_ERROR;
     m->z_valid = 1;
     m->out_valid = m->xdot_valid = 0;
     m->initialized = 1;
@@ -770,6 +826,13 @@ int acm_check_asserts(acm_inst *m)
     if (run_fn(m, ACM_F_ASSERT, m->t, m->x, m->z, m->d, m->tmp)) return ACM_ERROR;
     for (k = 0; k < M->nassert; k++)
         if (!(m->tmp[k] > 0.5)) {
+            if (M->assert_level[k]) {        /* level warning: reported once, run goes on */
+                if (!m->assert_warned[k])
+                    acm_log(m, ACM_WARNING, "logStatusWarning", "t = %.10g: assertion "
+                            "(level warning) failed: %s", m->t, M->assert_text[k]);
+                m->assert_warned[k] = 1;
+                continue;
+            }
             acm_log(m, ACM_ERROR, "logStatusError", "t = %.10g: assertion failed: %s", m->t,
                     M->assert_text[k]);
             return ACM_ERROR;
@@ -1065,6 +1128,11 @@ void acm_state_restore(acm_inst *m, const double *b)
     m->p_valid = 1;
     m->z_valid = 1;
     m->out_valid = m->xdot_valid = 0;
+    {
+        int l;
+        for (l = 0; l < M->nlookup; l++)
+            m->lk_active[l] = lookup_piece(M, l, m->t + 1e-12 * dmax(1.0, fabs(m->t)));
+    }
     if (m->is_cs) {
         acm_integ_reset(m);
         if (b[14] > 0) m->integ.H = b[14];

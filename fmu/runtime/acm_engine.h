@@ -58,7 +58,7 @@ typedef struct acm_inst {
     double *x, *z, *pi, *p, *d, *start, *out, *xdot, *ev, *guard;
     double *dnew, *dprev, *vals, *tmp, *tmp2, *cross, *dcross, *zi, *zi_try, *ri, *ri_try,
            *Ji, *x_save, *z_save, *lit;
-    int *piv;
+    int *piv, *assert_warned, *lk_active;
     /* CasADi work */
     const double **arg;
     double **res;

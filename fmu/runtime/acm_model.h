@@ -39,7 +39,7 @@ enum {
 };
 
 enum { ACM_D_CONDITION = 0, ACM_D_DISCRETE = 1, ACM_D_PRE = 2, ACM_D_INPUT = 3,
-       ACM_D_SPECIAL = 4 };
+       ACM_D_SPECIAL = 4, ACM_D_LOOKUP = 5 };
 
 /* what a value reference designates */
 enum { ACM_VK_TIME = 0, ACM_VK_PARAM = 1, ACM_VK_CPARAM = 2, ACM_VK_VAR = 3,
@@ -50,7 +50,7 @@ typedef struct {
     const char *name;           /* model identifier */
     const char *token;          /* GUID / instantiation token */
     int nx, nz, np, npi, nd, nout, ncross, nupd, nwhen, nwhenv, npre, nzi, nred, nguard,
-        nassert, nstart, nvr, nev, ncond;
+        nassert, nstart, nvr, nev, ncond, nlookup;
     const acm_fn *fn;
     const acm_fn_work *fn_work;
     /* parameters */
@@ -91,6 +91,7 @@ typedef struct {
     const char *const *guard_text;   /* nguard */
     const double *guard_expect;      /* nguard: 1 or 0 */
     const char *const *assert_text;  /* nassert */
+    const int *assert_level;         /* nassert: 0 error, 1 warning */
     const double *start_default;     /* nstart */
     /* value references 0..nvr-1 */
     const int *vr_kind;
@@ -100,6 +101,16 @@ typedef struct {
     const int *vr_start;        /* index in the start vector (settable start), or -1 */
     const char *const *vr_name;
     double default_tolerance;
+    /* time tables: piecewise polynomials whose origin and coefficients are discrete values
+     * (d[lk_t0_d], d[lk_coef_d...]) set from the piece that holds at t */
+    const int *lk_t0_d;         /* nlookup */
+    const int *lk_coef_off;     /* nlookup+1: offsets into lk_coef_d */
+    const int *lk_coef_d;
+    const int *lk_piece_off;    /* nlookup+1: offsets into the piece arrays */
+    const int *lk_coef_base;    /* nlookup+1: offsets of each table's pieces in lk_coef */
+    const char *const *lk_end_note; /* what comes after the last piece */
+    const double *lk_begin, *lk_next, *lk_origin;  /* per piece */
+    const double *lk_coef;      /* per piece, (lk_coef_off[l+1] - lk_coef_off[l]) values */
 } acm_model_t;
 
 extern const acm_model_t acm_model;

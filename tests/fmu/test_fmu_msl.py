@@ -57,3 +57,15 @@ def test_fmu_matches_msl_reference(name, kind, build_fmu, tmp_path):
     print(f"{name} FMI{kind[0]} {kind[1].upper()}: worst tube ratio {worst.ratio:.3g} "
           f"({worst.name})")
     assert report.passed, str(report)
+
+
+#: more MSL examples, two kinds each: time tables (periodic, jumps), LimPID variants
+EXTRA = ["MT_CombiTimeTable_Test1", "MT_LimPID"]
+EXTRA_KINDS = [(2, "me"), (3, "cs")]
+
+
+@pytest.mark.parametrize("kind", EXTRA_KINDS, ids=["fmi2-me", "fmi3-cs"])
+@pytest.mark.parametrize("name", EXTRA)
+def test_more_msl_examples(name, kind, build_fmu, tmp_path):
+    test_fmu_validates(name, kind, build_fmu)
+    test_fmu_matches_msl_reference(name, kind, build_fmu, tmp_path)
