@@ -79,6 +79,7 @@ def _compiler(cc: str | None) -> str:
 
 
 CFLAGS = ["-fPIC", "-fvisibility=hidden", "-std=gnu99", "-w"]
+LARGE_SOURCE = 3_000_000       # bytes of C above which a file is compiled with -O0
 
 
 def _cache_dir() -> Path:
@@ -115,14 +116,17 @@ def _build_binary(cc, optimization, src, sources, objdir, so):
     for f in sources:
         if not f.endswith(".c"):
             continue
-        key = hashlib.sha256((cc + version + optimization + " ".join(CFLAGS)).encode() +
+        opt = optimization
+        if (src / f).stat().st_size > LARGE_SOURCE:
+            opt = "-O0"            # gcc -O1 takes minutes on megabytes of generated code
+        key = hashlib.sha256((cc + version + opt + " ".join(CFLAGS)).encode() +
                              headers + (src / f).read_bytes()).hexdigest()[:32]
         cached = cache / f"{key}.o"
         if cached.is_file():
             objects.append(cached)
             continue
         obj = objdir / (f + ".o")
-        procs.append(_run([cc, optimization, *CFLAGS, "-c", str(src / f), "-o", str(obj)]))
+        procs.append(_run([cc, opt, *CFLAGS, "-c", str(src / f), "-o", str(obj)]))
         objects.append(obj)
         fresh.append((obj, cached))
     _wait(procs)
