@@ -131,8 +131,10 @@ def generate_model_c(md: ModelData, token: str, identifier: str) -> str:
         (D, "start_default_", md.start_values, cnum),
         (I, "vr_kind_", [v.kind for v in md.vars], str),
         (I, "vr_index_", [v.index for v in md.vars], str),
-        (I, "vr_type_", [{"Real": 0, "Boolean": 1, "Integer": 2}[v.type] for v in md.vars],
-         str),
+        (I, "vr_type_", [{"Real": 0, "Boolean": 1, "Integer": 2, "String": 3}[v.type]
+                         for v in md.vars], str),
+        (D, "const_value_", md.const_values, cnum),
+        (S, "const_string_", md.const_strings, lambda t: cstr(t, 4000)),
         (I, "vr_input_d_", [v.input_d for v in md.vars], str),
         (I, "vr_start_", [v.start_idx for v in md.vars], str),
         (S, "vr_name_", [v.name for v in md.vars], cstr),

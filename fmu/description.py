@@ -25,6 +25,8 @@ def _bool(b) -> str:
 
 
 def _start_text(var: Var) -> str:
+    if var.type == "String":
+        return str(var.start)
     if var.type == "Boolean":
         return _bool(var.start and var.start > 0.5)
     if var.type == "Integer":
@@ -198,6 +200,12 @@ def _fmi3(md: ModelData, identifier, token, source_files, generation_tool) -> by
     for var in md.vars:
         a = _var_attrs(var, True)
         a.update(_type_attrs(var, vr_of, True))
+        if var.type == "String":        # FMI 3: the start value is a child element
+            start = a.pop("start", None)
+            el = ET.SubElement(mv, "String", a)
+            if start is not None:
+                ET.SubElement(el, "Start", {"value": start})
+            continue
         ET.SubElement(mv, tag[var.type], a)
     ms = ET.SubElement(root, "ModelStructure")
 

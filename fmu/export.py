@@ -138,7 +138,8 @@ def _build_binary(cc, optimization, src, sources, objdir, so):
             os.replace(tmp, cached)
         except OSError:
             pass
-    _wait([_run([cc, "-shared", "-o", str(so), *map(str, objects), "-lm"])])
+    _wait([_run([cc, "-shared", "-Wl,-Bsymbolic", "-o", str(so), *map(str, objects),
+                 "-lm"])])
 
 
 def export_fmu(model_or_compiled, path, fmi_version: int = 2, fmu_type: str = "me",

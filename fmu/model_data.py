@@ -77,7 +77,7 @@ class Var:
     init_deps: list = field(default_factory=list)
 
 
-VK_TIME, VK_PARAM, VK_CPARAM, VK_VAR, VK_EVIND = 0, 1, 2, 3, 4
+VK_TIME, VK_PARAM, VK_CPARAM, VK_VAR, VK_EVIND, VK_CONST = 0, 1, 2, 3, 4, 5
 D_KINDS = {"condition": 0, "discrete": 1, "pre": 2, "input": 3, "special": 4,
            "lookup": 5}
 
@@ -547,6 +547,35 @@ class ModelData:
                              "tunable" if self.pc_tunable[k] else "fixed", "calculated", None,
                              VK_CPARAM, k, unit=decl.unit if decl is not None else "",
                              description=decl.description if decl is not None else ""))
+        # structural parameters (flags, sizes, choices): constants of the FMU; they shaped
+        # the equations when the model was compiled
+        self.const_values, self.const_strings = [], []
+        for comp in self.compiled.tree.components:
+            for local, value in getattr(comp, "_structural", {}).items():
+                name = comp.full_name(local)
+                if isinstance(value, (bool, np.bool_)):
+                    typ, num = "Boolean", float(bool(value))
+                elif isinstance(value, (int, np.integer)):
+                    typ, num = "Integer", float(value)
+                elif isinstance(value, (float, np.floating)) and math.isfinite(value):
+                    typ, num = "Real", float(value)
+                elif isinstance(value, str):
+                    typ, num = "String", None
+                else:
+                    continue          # tables, lists, functions: not a scalar
+                if name in {v.name for v in vars_} or not is_structured(name):
+                    continue
+                if typ == "String":
+                    index = len(self.const_strings)
+                    self.const_strings.append(value)
+                    start = value
+                else:
+                    index = len(self.const_values)
+                    self.const_values.append(num)
+                    start = num
+                vars_.append(Var(name, typ, "local", "constant", "exact", start, VK_CONST,
+                                 index, description="structural parameter (fixed when the "
+                                 "model was compiled)"))
         x_index = {n: k for k, n in enumerate(em.x_names)}
         der_of = {s.name(): k for k, s in enumerate(self.compiled.reduced.state_derivatives)}
         d_index = {n: k for k, n in enumerate(em.d_names)}
@@ -753,7 +782,8 @@ class ModelData:
     def sizes(self):
         em = self.em
         return dict(nx=self.nx, nz=self.nz, np=self.np, npi=len(self.pi_idx), nd=self.nd,
-                    nlookup=len(self.lookups),
+                    nlookup=len(self.lookups), nconst=len(self.const_values),
+                    nconststr=len(self.const_strings),
                     nout=len(em.out_names), ncross=len(em.crossings),
                     nupd=len(em.discrete_update), nwhen=len(em.whens),
                     nwhenv=self.when_off[-1], npre=len(self.pre_d), nzi=self.nzi,

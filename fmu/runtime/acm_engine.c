@@ -920,7 +920,8 @@ int acm_do_step(acm_inst *m, double tc, double h, int *terminate)
 
 static const char *type_name(int t)
 {
-    return t == ACM_T_REAL ? "Real" : t == ACM_T_BOOL ? "Boolean" : "Integer";
+    return t == ACM_T_REAL ? "Real" : t == ACM_T_BOOL ? "Boolean" :
+           t == ACM_T_INT ? "Integer" : "String";
 }
 
 static int check_vr(acm_inst *m, unsigned vr, int expect_type)
@@ -984,10 +985,28 @@ int acm_get_real(acm_inst *m, const unsigned *vr, size_t n, double *v, int expec
             if (acm_event_indicators(m, m->ev, (size_t)M->nev)) return ACM_ERROR;
             v[i] = m->ev[idx];
             break;
+        case ACM_VK_CONST:
+            v[i] = M->const_value[idx];
+            break;
         default:
             acm_log(m, ACM_ERROR, "logStatusError", "value reference %u has no value", r);
             return ACM_ERROR;
         }
+    }
+    return ACM_OK;
+}
+
+int acm_get_string(acm_inst *m, const unsigned *vr, size_t n, const char **v)
+{
+    const acm_model_t *M = m->M;
+    size_t i;
+    if (n > 0 && (!vr || !v)) {
+        acm_log(m, ACM_ERROR, "logStatusError", "NULL value reference or value array");
+        return ACM_ERROR;
+    }
+    for (i = 0; i < n; i++) {
+        if (check_vr(m, vr[i], ACM_T_STRING)) return ACM_ERROR;
+        v[i] = M->const_string[M->vr_index[vr[i]]];
     }
     return ACM_OK;
 }
@@ -1072,6 +1091,10 @@ int acm_set_real(acm_inst *m, const unsigned *vr, size_t n, const double *v, int
         case ACM_VK_TIME:
             acm_log(m, ACM_ERROR, "logStatusError", "time cannot be set through its value "
                     "reference (use the SetTime function)");
+            return ACM_ERROR;
+        case ACM_VK_CONST:
+            acm_log(m, ACM_ERROR, "logStatusError", "%s is a structural parameter: a constant "
+                    "of the FMU (export the model again with another value)", M->vr_name[r]);
             return ACM_ERROR;
         default:
             acm_log(m, ACM_ERROR, "logStatusError", "%s is computed by the model and cannot be "

@@ -104,6 +104,7 @@ void acm_invalidate(acm_inst *m);
 /* value access by value reference (type checked) */
 int acm_get_real(acm_inst *m, const unsigned *vr, size_t n, double *v, int expect_type);
 int acm_set_real(acm_inst *m, const unsigned *vr, size_t n, const double *v, int expect_type);
+int acm_get_string(acm_inst *m, const unsigned *vr, size_t n, const char **v);
 
 /* FMU state (copy of everything that evolves) */
 size_t acm_state_size(const acm_inst *m);

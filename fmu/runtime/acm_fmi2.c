@@ -295,11 +295,7 @@ FMI2_EXPORT fmi2Status fmi2GetString(fmi2Component c, const fmi2ValueReference v
                                      size_t nvr, fmi2String value[])
 {
     GET("fmi2GetString");
-    (void)value;
-    if (nvr == 0) return fmi2OK;
-    acm_log(m, ACM_ERROR, "logStatusError", "fmi2GetString: the model has no String variables "
-            "(value reference %u)", vr ? vr[0] : 0u);
-    return done(m, ACM_ERROR);
+    return done(m, acm_get_string(m, vr, nvr, value));
 }
 
 FMI2_EXPORT fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
@@ -326,12 +322,17 @@ FMI2_EXPORT fmi2Status fmi2SetBoolean(fmi2Component c, const fmi2ValueReference 
 FMI2_EXPORT fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference vr[],
                                      size_t nvr, const fmi2String value[])
 {
+    size_t i;
     CHECK("fmi2SetString", SETTABLE);
     (void)value;
-    if (nvr == 0) return fmi2OK;
-    acm_log(m, ACM_ERROR, "logStatusError", "fmi2SetString: the model has no String variables "
-            "(value reference %u)", vr ? vr[0] : 0u);
-    return done(m, ACM_ERROR);
+    for (i = 0; i < nvr; i++) {
+        const char *dummy;
+        if (!vr || acm_get_string(m, vr + i, 1, &dummy)) return done(m, ACM_ERROR);
+        acm_log(m, ACM_ERROR, "logStatusError", "%s is a structural parameter: a constant of "
+                "the FMU", m->M->vr_name[vr[i]]);
+        return done(m, ACM_ERROR);
+    }
+    return fmi2OK;
 }
 
 /* --- FMU state ------------------------------------------------------------------------------- */

@@ -388,7 +388,6 @@ NO_VARIABLES_GET(fmi3GetUInt16, fmi3UInt16)
 NO_VARIABLES_GET(fmi3GetUInt32, fmi3UInt32)
 NO_VARIABLES_GET(fmi3GetInt64, fmi3Int64)
 NO_VARIABLES_GET(fmi3GetUInt64, fmi3UInt64)
-NO_VARIABLES_GET(fmi3GetString, fmi3String)
 NO_VARIABLES_SET(fmi3SetFloat32, fmi3Float32)
 NO_VARIABLES_SET(fmi3SetInt8, fmi3Int8)
 NO_VARIABLES_SET(fmi3SetUInt8, fmi3UInt8)
@@ -397,7 +396,27 @@ NO_VARIABLES_SET(fmi3SetUInt16, fmi3UInt16)
 NO_VARIABLES_SET(fmi3SetUInt32, fmi3UInt32)
 NO_VARIABLES_SET(fmi3SetInt64, fmi3Int64)
 NO_VARIABLES_SET(fmi3SetUInt64, fmi3UInt64)
-NO_VARIABLES_SET(fmi3SetString, fmi3String)
+
+FMI3_EXPORT fmi3Status fmi3GetString(fmi3Instance instance, const fmi3ValueReference vr[],
+                                     size_t nvr, fmi3String values[], size_t nValues)
+{
+    GET("fmi3GetString");
+    if (check_counts(m, "fmi3GetString", nvr, nValues, vr, values)) return fmi3Error;
+    return done(m, acm_get_string(m, vr, nvr, values));
+}
+
+FMI3_EXPORT fmi3Status fmi3SetString(fmi3Instance instance, const fmi3ValueReference vr[],
+                                     size_t nvr, const fmi3String values[], size_t nValues)
+{
+    const char *dummy;
+    CHECK("fmi3SetString", SETTABLE);
+    if (check_counts(m, "fmi3SetString", nvr, nValues, vr, values)) return fmi3Error;
+    if (nvr == 0) return fmi3OK;
+    if (acm_get_string(m, vr, 1, &dummy)) return done(m, ACM_ERROR);
+    acm_log(m, ACM_ERROR, "logStatusError", "%s is a structural parameter: a constant of the "
+            "FMU", m->M->vr_name[vr[0]]);
+    return done(m, ACM_ERROR);
+}
 
 FMI3_EXPORT fmi3Status fmi3GetBinary(fmi3Instance instance, const fmi3ValueReference vr[],
                                      size_t nvr, size_t valueSizes[], fmi3Binary values[],

@@ -44,13 +44,13 @@ enum { ACM_D_CONDITION = 0, ACM_D_DISCRETE = 1, ACM_D_PRE = 2, ACM_D_INPUT = 3,
 /* what a value reference designates */
 enum { ACM_VK_TIME = 0, ACM_VK_PARAM = 1, ACM_VK_CPARAM = 2, ACM_VK_VAR = 3,
        ACM_VK_EVIND = 4, ACM_VK_CONST = 5 };
-enum { ACM_T_REAL = 0, ACM_T_BOOL = 1, ACM_T_INT = 2 };
+enum { ACM_T_REAL = 0, ACM_T_BOOL = 1, ACM_T_INT = 2, ACM_T_STRING = 3 };
 
 typedef struct {
     const char *name;           /* model identifier */
     const char *token;          /* GUID / instantiation token */
     int nx, nz, np, npi, nd, nout, ncross, nupd, nwhen, nwhenv, npre, nzi, nred, nguard,
-        nassert, nstart, nvr, nev, ncond, nlookup;
+        nassert, nstart, nvr, nev, ncond, nlookup, nconst, nconststr;
     const acm_fn *fn;
     const acm_fn_work *fn_work;
     /* parameters */
@@ -100,6 +100,8 @@ typedef struct {
     const int *vr_input_d;      /* d index of a top-level input, or -1 */
     const int *vr_start;        /* index in the start vector (settable start), or -1 */
     const char *const *vr_name;
+    const double *const_value;  /* structural parameters (constants): numbers */
+    const char *const *const_string;  /* and strings */
     double default_tolerance;
     /* time tables: piecewise polynomials whose origin and coefficients are discrete values
      * (d[lk_t0_d], d[lk_coef_d...]) set from the piece that holds at t */

@@ -246,3 +246,30 @@ def test_rejections_name_the_check(build_fmu):
     assert "zeta <= 2" in _messages_of_rejection(fmu, {"zeta": 3.0})
     pid = build_fmu("PID_Controller", load_msl_model("PID_Controller"), 2, "cs")
     assert "PI.yMax must be >= yMin" in _messages_of_rejection(pid, {"PI.yMax": -20.0})
+
+
+def test_structural_parameters_are_constants(build_fmu):
+    from fmpy.fmi1 import FMICallException
+    for kind in [(2, "cs"), (3, "me")]:
+        fmu = build_fmu("PID_Controller", load_msl_model("PID_Controller"), *kind)
+        md = read_model_description(str(fmu))
+        v = {x.name: x for x in md.modelVariables}
+        for name, typ, start in [("PI.controllerType", "String", "PI"),
+                                 ("torque.useSupport", "Boolean", False),
+                                 ("kinematicPTP.nout", "Int32" if kind[0] == 3 else "Integer",
+                                  1)]:
+            assert (v[name].type, v[name].causality, v[name].variability) == \
+                (typ, "local", "constant"), name
+            assert v[name].start == start or str(v[name].start).lower() == str(start).lower()
+    md, vr, s = _slave(build_fmu("PID_Controller", load_msl_model("PID_Controller"), 2, "cs"))
+    s.instantiate()
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    assert s.getString([vr["PI.controllerType"]]) == [b"PI"] or \
+        s.getString([vr["PI.controllerType"]]) == ["PI"]
+    assert s.getBoolean([vr["torque.useSupport"]]) == [False]
+    assert s.getInteger([vr["kinematicPTP.nout"]]) == [1]
+    with pytest.raises(FMICallException):
+        s.setBoolean([vr["torque.useSupport"]], [True])
+    s.freeInstance()
