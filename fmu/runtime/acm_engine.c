@@ -342,9 +342,43 @@ int acm_solve_alg(acm_inst *m)
     return ACM_OK;
 }
 
+/* z for the integrator's right-hand side: a simplified Newton iteration with the factors of
+ * g_z from the step's Jacobian (acm_jacobian, while integ.gz_valid), which converges in a
+ * few iterations from the warm start; the full damped Newton when it does not. */
+static int simplified_newton(acm_inst *m, double t, const double *x, double *z)
+{
+    acm_integ *g = &m->integ;
+    int n = m->M->nz, it, k;
+    double *r = m->ri, *dz = m->ri_try, prev = INFINITY;
+    for (it = 0; it < 8; it++) {
+        double nr, step;
+        if (run_fn(m, ACM_F_ALG, t, x, z, m->d, r)) return ACM_ERROR;
+        nr = inf_norm(r, n);
+        if (!isfinite(nr)) return ACM_ERROR;
+        if (nr <= 1e-12) return ACM_OK;
+        if (it > 0 && !(nr < 0.5 * prev)) return ACM_ERROR;     /* too slow: full Newton */
+        prev = nr;
+        for (k = 0; k < n; k++) dz[k] = -r[k];
+        acm_lu_solve(n, g->Gz, g->pivz, dz);
+        for (k = 0; k < n; k++) z[k] += dz[k];
+        step = inf_norm(dz, n);
+        if (step <= 1e-13 * (1.0 + inf_norm(z, n))) return ACM_OK;
+    }
+    return ACM_ERROR;
+}
+
 int acm_rhs(acm_inst *m, double t, const double *x, double *z, double *f)
 {
-    if (newton_alg(m, t, x, z, m->d, 1)) return ACM_ERROR;
+    int n = m->M->nz;
+    if (n && m->is_cs && m->integ.gz_valid) {
+        memcpy(m->z_save, z, sizeof(double) * (size_t)n);
+        if (simplified_newton(m, t, x, z)) {
+            memcpy(z, m->z_save, sizeof(double) * (size_t)n);
+            if (newton_alg(m, t, x, z, m->d, 1)) return ACM_ERROR;
+        }
+    } else if (newton_alg(m, t, x, z, m->d, 1)) {
+        return ACM_ERROR;
+    }
     return run_fn(m, ACM_F_ODE, t, x, z, m->d, f);
 }
 
@@ -359,8 +393,10 @@ int acm_jacobian(acm_inst *m, double t, const double *x, const double *z, double
     memcpy(J, buf, sizeof(double) * (size_t)nx * nx);
     if (nz) {
         double *fz = buf + (size_t)nx * nx, *gx = fz + (size_t)nx * nz;
+        g->gz_valid = 0;
         if (run_fn(m, ACM_F_ALGZ, t, x, z, m->d, g->Gz)) return ACM_ERROR;
         if (acm_lu(nz, g->Gz, g->pivz)) return ACM_ERROR;
+        g->gz_valid = 1;
         for (j = 0; j < nx; j++) acm_lu_solve(nz, g->Gz, g->pivz, gx + (size_t)j * nz);
         for (j = 0; j < nx; j++)
             for (k = 0; k < nz; k++) {

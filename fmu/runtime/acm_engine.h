@@ -32,6 +32,7 @@ typedef struct {
     int n, kmax, kopt;
     double H;                   /* proposed step */
     int fresh;                  /* no step taken since the last reset */
+    int gz_valid;               /* Gz holds the LU factors of g_z of this step */
     double *J, *A, *T, *y, *del, *del0, *f0, *f1, *x1, *scal, *rhs, *S, *Gz, *zs, *z1;
     double Hw[16], Aw[16];
     int *piv, *pivz;

@@ -62,6 +62,7 @@ void acm_integ_reset(acm_inst *m)
 {
     acm_integ *g = &m->integ;
     g->fresh = 1;
+    g->gz_valid = 0;
     if (g->kopt < 2 || g->kopt > KMAX - 1) g->kopt = 4;
 }
 
