@@ -273,3 +273,54 @@ def test_structural_parameters_are_constants(build_fmu):
     with pytest.raises(FMICallException):
         s.setBoolean([vr["torque.useSupport"]], [True])
     s.freeInstance()
+
+
+def test_tunable_parameter_in_event_mode_model_exchange(build_fmu):
+    """The same change of k through Model Exchange: set in Event Mode at t = 0.5, taken by
+    fmi2NewDiscreteStates; a fixed-step Runge-Kutta loop on fmi2GetDerivatives."""
+    from ctypes import c_double
+    from fmpy import extract
+    from fmpy.fmi2 import FMU2Model
+    fmu = build_fmu("InputLag", InputLag, 2, "me")
+    md = read_model_description(str(fmu))
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    m = FMU2Model(guid=md.guid, unzipDirectory=extract(str(fmu)),
+                  modelIdentifier=md.modelExchange.modelIdentifier)
+    m.instantiate()
+    m.setupExperiment(startTime=0.0)
+    m.enterInitializationMode()
+    m.setReal([vr["u"]], [1.0])
+    m.exitInitializationMode()
+    m.newDiscreteStates()
+    m.enterContinuousTimeMode()
+    x = (c_double * 1)()
+    dx = (c_double * 1)()
+
+    def f(t, xv):
+        m.setTime(t)
+        x[0] = xv
+        m.fmi2SetContinuousStates(m.component, x, 1)
+        m.fmi2GetDerivatives(m.component, dx, 1)
+        return dx[0]
+
+    m.fmi2GetContinuousStates(m.component, x, 1)
+    xv, t, h, T = x[0], 0.0, 1e-3, 0.2
+    out = []
+    for k in range(1000):
+        if k == 500:
+            m.enterEventMode()
+            m.setReal([vr["k"]], [3.0])
+            m.newDiscreteStates()
+            m.enterContinuousTimeMode()
+        k1 = f(t, xv)
+        k2 = f(t + h / 2, xv + h / 2 * k1)
+        k3 = f(t + h / 2, xv + h / 2 * k2)
+        k4 = f(t + h, xv + h * k3)
+        xv += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+        t += h
+        out.append((t, xv))
+    t_arr, x_arr = np.array(out).T
+    x05 = 2 * (1 - np.exp(-0.5 / T))
+    expect = np.where(t_arr <= 0.5 + 1e-9, 2 * (1 - np.exp(-t_arr / T)),
+                      3 + (x05 - 3) * np.exp(-(t_arr - 0.5) / T))
+    assert np.max(np.abs(x_arr - expect)) < 1e-6
