@@ -84,8 +84,10 @@ def reduce_index(am: AliasModel, start_values: dict[str, float] | None = None) -
 
     # variable chains x, der(x), ... up to the highest derivative the equations use (the
     # table may hold higher ones from an earlier index reduction of the same model)
-    used = {v.name() for v in ca.symvar(ca.vertcat(*[e.residual for e in am.equations]))} \
-        if am.equations else set()
+    # (initial equations count: der(w) = a_start with w = der(phi) makes Pantelides
+    # differentiate w's equation, as a Modelica tool does)
+    residuals = [e.residual for e in am.equations + am.initial_equations]
+    used = {v.name() for v in ca.symvar(ca.vertcat(*residuals))} if residuals else set()
     chains: dict[str, list[SX]] = {v.name: [v.sym] for v in cont}
     base_of = {v.name: v.name for v in cont}
     for name, chain in chains.items():

@@ -72,8 +72,13 @@ def instantiate(model, overrides: dict | None = None) -> InstanceTree:
         if not p.decl.fixed:
             free += [e[0] for e in p.elements]
         if isinstance(p.value, ca.SX):
-            for (name, _, idx), k in zip(p.elements, range(len(p.elements))):
-                bindings[name] = p.value[k] if p.value.numel() > 1 else p.value
+            for name, _, idx in p.elements:
+                if p.value.numel() == 1:
+                    bindings[name] = p.value
+                elif len(idx) == 2:
+                    bindings[name] = p.value[idx[0], idx[1]]   # (SX indexes column-major)
+                else:
+                    bindings[name] = p.value[idx[0]]
         else:
             arr = np.broadcast_to(np.asarray(p.value, dtype=float), p.shape) if p.shape else \
                 np.asarray(p.value, dtype=float)

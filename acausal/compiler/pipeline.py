@@ -101,13 +101,12 @@ def compile_model(model, overrides: dict | None = None) -> CompiledModel:
         lap("structure")
         reduced = reduce_index(am)
         lap("index")
-        solver = ExplicitSolver(frozenset(reduced.discrete), tree.values)
+        solver = ExplicitSolver(tree.values)
         system = sort_and_tear(reduced.equations, reduced.unknowns, "the model", solver)
         lap("sort")
         emitted = emit(reduced, system)
         lap("emit")
-        initial = build_initial_system(reduced, ExplicitSolver(frozenset(reduced.discrete),
-                                                               tree.values))
+        initial = build_initial_system(reduced, ExplicitSolver(tree.values))
         lap("initial")
     root = tree.root
     exp = getattr(type(root), "experiment", None) or Experiment()
@@ -130,11 +129,10 @@ def reselect_states(compiled: CompiledModel, values: dict[str, float],
         key = tuple(s.name() for s in reduced.states)
         if known is not None and key in known:
             return key, None
-        solver = ExplicitSolver(frozenset(reduced.discrete), tree.values)
+        solver = ExplicitSolver(tree.values)
         system = sort_and_tear(reduced.equations, reduced.unknowns, "the model", solver)
         emitted = emit(reduced, system)
-        initial = build_initial_system(reduced, ExplicitSolver(frozenset(reduced.discrete),
-                                                               tree.values))
+        initial = build_initial_system(reduced, ExplicitSolver(tree.values))
     timings = {"reselect": _time.perf_counter() - t0}
     return key, CompiledModel(compiled.name, compiled.experiment, tree, compiled.flat, am,
                               compiled.structure, reduced, system, emitted, initial, timings)

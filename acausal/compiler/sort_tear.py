@@ -77,18 +77,18 @@ class ExplicitSolver:
     """Decides whether an equation can be solved explicitly for a variable, and how.
 
     residual(var) = 0 is solved as var = -residual(0) / (d residual / d var) when var enters
-    linearly, except where the coefficient could vanish:
-    - it depends on a mode (an event condition $cond..., or a discrete variable in `modes`),
-      as in ``tau = if locked then sa else tau_slide``: the variable is left to the algebraic
-      loop it belongs to, which is solved as a whole in every mode;
-    - it is a parameter expression that is zero for the parameter values the model is
-      compiled with (a resistor with R = 0: v = R*i is then used for v, not for i).
+    linearly with a coefficient that cannot vanish during a run: a non-zero constant, or a
+    parameter expression that is non-zero for the values the model is compiled with (a
+    resistor with R = 0: v = R*i is then used for v, not for i). A coefficient that depends
+    on variables (an entry of a rotation matrix, sin(phi), 0 in many start positions) or on
+    a mode (``tau = if locked then sa else tau_slide``) could: such a variable is left to
+    the algebraic loop it belongs to, which is solved as a whole (a QR solve, exact where
+    the loop's matrix is non-singular).
     Parameter-only coefficients are recorded in ``divisors`` so that a run with other
     parameter values can check they are still non-zero.
     """
 
-    def __init__(self, modes=frozenset(), values=None):
-        self.modes = modes
+    def __init__(self, values=None):
         self.values = values or {}
         self.divisors: list[tuple[SX, SX, str]] = []   # (coefficient, variable, equation)
 
@@ -101,13 +101,12 @@ class ExplicitSolver:
                 return None
         else:
             names = [s.name() for s in ca.symvar(J)]
-            if any(n.startswith("$cond") or n in self.modes for n in names):
+            if not all(n in self.values for n in names):
                 return None
-            if names and all(n in self.values for n in names):
-                f = ca.Function("J", [ca.vertcat(*ca.symvar(J))], [J])
-                if float(f([self.values[n] for n in names])) == 0.0:
-                    return None
-                self.divisors.append((J, var, text))
+            f = ca.Function("J", [ca.vertcat(*ca.symvar(J))], [J])
+            if float(f([self.values[n] for n in names])) == 0.0:
+                return None
+            self.divisors.append((J, var, text))
         r0 = ca.substitute(residual, var, SX(0))
         return -r0 / J
 

@@ -91,7 +91,9 @@ class Initializer:
             zi, r, nr = zn, rn, nrn
         return zi, nr, nr <= tol * 1e3 * (1 + np.max(np.abs(zi)))
 
-    def solve(self, p, d, t):
+    def solve(self, p, d, t, check_redundant=True):
+        """(x, z) at the start; check_redundant: verify the redundant initial equations
+        (only once the discrete values have settled)."""
         guess = np.array(self.f_guess(p)).ravel()
         zi = guess.copy()
         zi, nr, ok = self.newton(zi, p, d, t)
@@ -118,7 +120,7 @@ class Initializer:
                          ", ".join(f"{s.name()}={v:.4g}" for s, v in
                                    zip(self.ini.composed.z, zi)) + ".")
             raise InitializationError("\n".join(lines))
-        if self.redundant_text:
+        if self.redundant_text and check_redundant:
             r = np.array(self.redundant(zi, p, d, t)).ravel()
             bad = [k for k in range(len(r)) if not abs(r[k]) <= 1e-8 * (1 + np.max(np.abs(zi),
                                                                                   initial=0))]

@@ -147,9 +147,20 @@ class Simulator:
             Z = np.column_stack([self.solve_alg(x, z, p, d, t) for t in times]) if self.nz \
                 else np.zeros((0, len(times)))
             return np.zeros((0, len(times))), Z
+        options = self._integrator_options(opts)
         F = ca.integrator("F", opts.solver, self.dae, float(t0), list(map(float, times)),
-                          self._integrator_options(opts))
-        r = F(x0=x, z0=z, p=np.concatenate([p, d]))
+                          options)
+        try:
+            r = F(x0=x, z0=z, p=np.concatenate([p, d]))
+        except RuntimeError as err:
+            if "IDACalcIC" not in str(err):
+                raise
+            # IDAS' own consistent-initial-value search can fail where (x, z) is already
+            # consistent (a restart between output points): start from it as it is
+            options["calc_ic"] = False
+            F = ca.integrator("F", opts.solver, self.dae, float(t0),
+                              list(map(float, times)), options)
+            r = F(x0=x, z0=z, p=np.concatenate([p, d]))
         X = np.array(r["xf"]).reshape(self.nx, len(times))
         Z = np.array(r["zf"]).reshape(self.nz, len(times)) if self.nz else \
             np.zeros((0, len(times)))
@@ -222,6 +233,8 @@ class Simulator:
             np.tile(d[:, None], (1, n + 1)), np.concatenate([[t0], T])[None, :])).ravel()
         self._det_scale = max(self._det_scale, float(np.max(np.abs(dets))))
         limit = self.RESELECT_RATIO if self.dynamic_state_selection else 1e-5
+        if getattr(self, "_sign_only", False):
+            limit, self._sign_only = 0.0, False
         singular = (np.sign(dets[1:]) != np.sign(dets[:-1])) | \
             (np.abs(dets[1:]) < limit * self._det_scale)
         flips = np.nonzero(singular)[0]
@@ -337,6 +350,7 @@ class Simulator:
                     if w["terminate"]:
                         terminate = w["terminate"]
             changed = not np.array_equal(new, d)
+            last = d
             # pre(v) := v for the next iteration
             out = np.array(self.f_out(x, z, p, new, t)).ravel()
             for k, j in self.pre_map:
@@ -347,9 +361,12 @@ class Simulator:
                 break
 
         else:
+            switching = [self.em.crossing_text[k] for k in range(len(self.cond_idx))
+                         if d[self.cond_idx[k]] != last[self.cond_idx[k]]]
+            switching += [self.em.d_names[k] for k in self.upd_idx if d[k] != last[k]]
             raise SimulationError(f"the event iteration at t = {t:.10g} did not converge after "
-                                  f"{MAX_EVENT_ITERATIONS} iterations (conditions keep "
-                                  f"switching): " + "; ".join(self.em.crossing_text[:5]))
+                                  f"{MAX_EVENT_ITERATIONS} iterations; these keep switching: " +
+                                  "; ".join(switching[:8]))
         z = self.solve_alg(x, z, p, d, t)
         return x, z, d, terminate
 
@@ -399,14 +416,14 @@ class Simulator:
         z = np.zeros(self.nz)
         prev = None
         for _ in range(MAX_EVENT_ITERATIONS):
-            x, z = self.initializer.solve(p, d, t)
+            x, z = self.initializer.solve(p, d, t, check_redundant=False)
             x, z, d_new, term = self.event_iteration(t, x, z, p, d, at_init=True)
             if prev is not None and np.array_equal(d_new, prev):
                 d = d_new
                 break
             prev, d = d_new, d_new
         d[self.i_initial] = 0.0
-        x, z = self.initializer.solve(p, d, t) if self.nx or self.nz else (x, z)
+        x, z = self.initializer.solve(p, d, t)
         wall0 = _time.perf_counter()
         sim, parts, events = self, [], []
         rows = _Rows()
@@ -418,10 +435,25 @@ class Simulator:
             except _Reselect as r:
                 # the states chosen at the start stop determining the others: choose again
                 # at this point and go on with the new selection
-                parts.append(sim._result(rows, p, "ok", "", []))
                 values = dict(zip(sim.out_names, sim.output_vector(r.x, r.z, p, r.d, r.t)))
                 new = sim.reselected(values)
                 t = r.t
+                if new is sim:
+                    if getattr(sim, "_same_at", None) == t:
+                        parts.append(sim._result(rows, p, "failed", "", []))
+                        message = (f"at t = {t:.10g} the algebraic equations become singular "
+                                   f"for every choice of states "
+                                   f"({', '.join(s.name() for s in sim.em.z)} undetermined)")
+                        raise SimulationError(message, _merge(parts, "failed", message,
+                                                              events))
+                    sim._same_at = t
+                    # the same states are still the best choice (the Jacobian is small for
+                    # another reason, e.g. a saturation): go on, judging from here
+                    sim._det_scale = abs(float(sim.f_alg_det(r.x, r.z, p, r.d, t)))
+                    sim._sign_only = True       # progress by a chunk before judging again
+                    x, z, d = r.x, r.z, r.d
+                    continue
+                parts.append(sim._result(rows, p, "ok", "", []))
                 x, z, d = new.state_from(values, sim, r.d, p, t)
                 events.append((t, "states re-selected: " + ", ".join(new.em.x_names)))
                 new._det_scale, new._warnings = 0.0, sim._warnings
@@ -546,6 +578,8 @@ class Simulator:
         # and forth between two selections compiles each once)
         family = self.__dict__.setdefault("_family", {tuple(self.em.x_names): self})
         key, compiled = reselect_states(self.compiled, values, family)
+        if key == tuple(self.em.x_names):
+            return self
         new = family.get(key) or Simulator(compiled)
         family[key] = new
         new._family = family

@@ -147,7 +147,10 @@ def test_half_wave_rectifier_follows_the_ideal_characteristic_with_events():
     assert np.abs(res["load.v"] - exact).max() < 1e-6
     # 5 periods: the diode switches twice per period (state events at the zero crossings)
     state_events = [e for e in res.events if "state" in e[1]]
-    assert len(state_events) == 10
+    # nine crossings inside the run; the tenth is at the stop time itself and may be
+    # located a rounding error before or after it
+    assert len([e for e in state_events if e[0] < 0.1 - 1e-9]) == 9
+    assert len(state_events) in (9, 10)
     for te, _ in state_events:
         assert min(abs(te - k * 0.01) for k in range(11)) < 1e-6
     off = res["diode.off"]

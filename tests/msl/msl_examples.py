@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import functools
 import importlib.util
+import sys
 import tempfile
 from pathlib import Path
 
@@ -28,7 +29,11 @@ def load_model(name: str):
     """The Model class `name` of models/msl/<name>.py."""
     spec = importlib.util.spec_from_file_location(f"msl_model_{name}", MODELS / f"{name}.py")
     module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
+    sys.path.insert(0, str(MODELS))        # as the CLI does: the model's own folder
+    try:
+        spec.loader.exec_module(module)
+    finally:
+        sys.path.remove(str(MODELS))
     return getattr(module, name)
 
 

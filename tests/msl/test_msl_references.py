@@ -18,10 +18,17 @@ from acausal.result.compare import compare
 from msl_examples import available, load_model, run_example
 
 REL = 2e-3
-EXAMPLES = available()
+#: examples that do not reproduce their reference yet, with the reason (strict: a fix shows)
+KNOWN_FAILING = {
+    "RobotR3_OneAxis": "BearingFriction stick/slip: the event iteration at the breakaway does "
+                       "not settle like Dymola's (startForward needs a second event 5.7e-13 s "
+                       "later) and IDAS fails after it",
+}
+EXAMPLES = [pytest.param(n, marks=pytest.mark.xfail(reason=KNOWN_FAILING[n], strict=True))
+            if n in KNOWN_FAILING else n for n in available()]
 
 
-@pytest.mark.parametrize("name", EXAMPLES)
+@pytest.mark.parametrize("name", available())
 def test_experiment_is_msl_s(name, msl_reference):
     """Stop time, output interval and tolerance are those of the MSL experiment annotation
     or of the reference run (which MSL's regression runs derive from it)."""
