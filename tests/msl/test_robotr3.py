@@ -267,7 +267,6 @@ class MatrixBinding(Model):
         self.h = _Holder(P=ca.vertcat(ca.horzcat(0, self.a), ca.horzcat(1, self.b)))
 
 
-@pytest.mark.xfail(reason=MATRIX_BINDING_BUG, strict=True)
 def test_repro_matrix_parameter_bound_to_an_expression():
     from acausal.compiler.pipeline import compile_model
     values = compile_model(MatrixBinding).tree.values
@@ -325,7 +324,6 @@ class StuckAtRestFixedIntegrator(StuckAtRest):
     integrator_init = "InitialState"
 
 
-@pytest.mark.xfail(reason=REDUNDANT_BUG, strict=True)
 def test_repro_redundant_initial_equation_checked_before_the_modes_settle():
     res = simulate(StuckAtRestFixedIntegrator)
     np.testing.assert_allclose(res["inertia.w"], 0.0, atol=1e-12)
@@ -389,7 +387,6 @@ class AliasedSpeedAccelStart(Model):
         return [self.v == 0, der(self.v) == -2.0]
 
 
-@pytest.mark.xfail(reason=ALIASED_DERIVATIVE_BUG, strict=True)
 def test_repro_initial_equation_on_the_derivative_of_an_aliased_speed():
     res = simulate(AliasedSpeedAccelStart)
     np.testing.assert_allclose(res["phi"], 0.5 * np.cos(2 * res.time), atol=1e-5)

@@ -180,11 +180,6 @@ class StraightChain(Chain):
     phi_start = (0.3, 0.0, 0.0, 0.0, 0.0, 0.0)
 
 
-@pytest.mark.xfail(reason=TEARING_ZERO_PIVOT + "; the chain's force transformations are "
-                   "solved through -sin(joint[k].phi): NaN when the links start in line, "
-                   "CV_TOO_MUCH_WORK at rtol 1e-10 where a joint angle crosses 0 (t = 0.318 "
-                   "for the bent start of test_six_link_chain_states_and_energy_at_rtol_1e8)",
-                   strict=True)
 def test_six_link_chain_energy_to_1e7():
     c = compile_model(StraightChain)
     res = simulate(c, tolerance=1e-10, stop_time=2.0)
@@ -281,7 +276,6 @@ def test_point_gravity_circular_orbit():
 
 
 # --- loops --------------------------------------------------------------------------------------
-@pytest.mark.xfail(reason=TEARING_ZERO_PIVOT, strict=True)
 def test_fourbar_loop_closes():
     Fourbar1 = load_model("Fourbar1")
     c = compile_model(Fourbar1)
@@ -328,8 +322,6 @@ class SlidingCrankAtDeadPoint(SlidingCrank):
     phi0 = 0.0
 
 
-@pytest.mark.xfail(reason=TEARING_ZERO_PIVOT + "; here f_rod is solved from frame_a.f[2] = "
-                   "f_rod*eRod_a[2] with eRod_a[2] = 0", strict=True)
 def test_spherical_spherical_rod_closes_a_loop_from_the_dead_point():
     res = simulate(SlidingCrankAtDeadPoint)
     assert res.status == "ok"
@@ -663,10 +655,6 @@ class ZeroAfterSubstitution(Model):
                 self.a + self.w * self.b == -self.x, self.a + 2 * self.b == 0]
 
 
-@pytest.mark.xfail(reason="compiler (alias): alias elimination runs once; w = 3*k becomes "
-                   "w = 0 after k = 0 is substituted but stays an unknown, and tearing then "
-                   "solves b = (-x - a)/w (PendulumWithSpringDamper: an entry of a rotation "
-                   "matrix that is 0 after the World's constants are substituted)", strict=True)
 def test_repro_zero_after_substitution():
     res = simulate(ZeroAfterSubstitution)
     assert res["x"][-1] == pytest.approx(math.exp(-1), rel=1e-4)
@@ -684,10 +672,6 @@ class RuntimeZeroPivot(Model):
                 self.a + 2 * self.b == 0]
 
 
-@pytest.mark.xfail(reason="compiler (sort_tear.solve_for): b is solved from the first "
-                   "equation, b = (-x - a)/sin(x - 1), a coefficient that is 0 at the start; "
-                   "NaN (in multi-body models: entries of rotation matrices, sin(phi) of a "
-                   "revolute joint)", strict=True)
 def test_repro_runtime_zero_pivot():
     res = simulate(RuntimeZeroPivot)
     assert res.status == "ok"

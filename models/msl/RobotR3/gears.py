@@ -10,14 +10,8 @@ from acausal.library.mechanics.rotational.interfaces import PartialTwoFlanges
 
 
 def _friction_table(Rv0, Rv1):
-    """MSL's tau_pos = [0, Rv0; 1, Rv0 + Rv1]: Rv0 [N.m] at rest, slope Rv1 [N.m.s/rad].
-
-    Workaround of a compiler bug (reproducer in tests/msl/test_robotr3.py): a matrix
-    parameter bound to an SX matrix gets its elements in CasADi's column-major order while
-    its symbols are row-major (tau_pos[1,2] receives the value of tau_pos[2,1]); so the
-    transpose is passed. Remove the ``.T`` when the reproducer passes.
-    """
-    return ca.vertcat(ca.horzcat(0, Rv0), ca.horzcat(1, Rv0 + Rv1)).T
+    """MSL's tau_pos = [0, Rv0; 1, Rv0 + Rv1]: Rv0 [N.m] at rest, slope Rv1 [N.m.s/rad]."""
+    return ca.vertcat(ca.horzcat(0, Rv0), ca.horzcat(1, Rv0 + Rv1))
 
 
 class GearType1(PartialTwoFlanges):
