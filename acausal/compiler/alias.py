@@ -270,10 +270,11 @@ def _resolve_target(sym, aliases, table):
 
 
 def _rank(v: FlatVariable, name: str, top_inputs=()):
+    started = v.start is not None or v.start_expr is not None
     return (0 if name in top_inputs else 1,
             -_SELECT_RANK.get(v.state_select, 2),
-            0 if v.fixed and v.start is not None else 1,
-            0 if v.start is not None else 1,
+            0 if v.fixed and started else 1,
+            0 if started else 1,
             name.count("."), len(name), name)
 
 
@@ -281,11 +282,17 @@ def _merge_attributes(members, rep_name) -> FlatVariable:
     """The representative keeps the strongest attributes of its class (signs applied)."""
     rep = next(v for v, _ in members if v.name == rep_name)
     out = FlatVariable(**rep.__dict__)
+    def has_start(var):
+        return var.start is not None or var.start_expr is not None
+
     for v, sign in sorted(members, key=lambda m: _rank(m[0], m[0].name)):
-        if out.start is None and v.start is not None:
-            out.start = sign * v.start
-        if v.fixed and v.start is not None and not out.fixed:
-            out.start, out.fixed = sign * v.start, True
+        if not has_start(out) and has_start(v):
+            out.start = None if v.start is None else sign * v.start
+            out.start_expr = None if v.start_expr is None else sign * v.start_expr
+        if v.fixed and has_start(v) and not out.fixed:
+            out.start = None if v.start is None else sign * v.start
+            out.start_expr = None if v.start_expr is None else sign * v.start_expr
+            out.fixed = True
         if _SELECT_RANK.get(v.state_select, 2) > _SELECT_RANK.get(out.state_select, 2):
             out.state_select = v.state_select
         if out.nominal is None and v.nominal is not None:

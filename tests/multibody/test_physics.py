@@ -690,11 +690,6 @@ class StartExpressionThroughAlias(Model):
         return [self.x == self.y, der(self.y) == -self.y]
 
 
-@pytest.mark.xfail(reason="compiler (alias._merge_attributes): the representative takes over "
-                   "fixed/start only from numeric start values; a start value given as a "
-                   "parameter expression (start_expr) is dropped, the state starts at 0 "
-                   "(multibody works around it with initial equations for w_0_fixed)",
-                   strict=True)
 def test_repro_start_expression_lost_through_alias():
     res = simulate(StartExpressionThroughAlias)
     assert res["y"][0] == pytest.approx(2.0)
