@@ -1,10 +1,6 @@
 """Tests of library/blocks/tables/table_data.py (reading and validating tables)."""
 
-import importlib
-import importlib.util
 import pickle
-import sys
-import types
 from pathlib import Path
 
 import numpy as np
@@ -14,32 +10,7 @@ ROOT = Path(__file__).resolve().parents[2]
 DATA = Path(__file__).resolve().parent / "data"
 
 
-def _load_tables_module(name):
-    """``<package>.name`` of library/blocks/tables.
-
-    Prefers the installed package path; before the package files exist the
-    folder is loaded under a private package name (so the modules' relative
-    imports work) from its file location.
-    """
-    for pkg in ("acausal.library.blocks.tables", "library.blocks.tables"):
-        try:
-            return importlib.import_module(f"{pkg}.{name}")
-        except Exception:
-            continue
-    private = "_acausal_tables_under_test"
-    if private not in sys.modules:
-        folder = ROOT / "library" / "blocks" / "tables"
-        spec = importlib.util.spec_from_file_location(
-            private, folder / "table_data.py",
-            submodule_search_locations=[str(folder)])
-        pkg = types.ModuleType(private)
-        pkg.__path__ = [str(folder)]
-        pkg.__spec__ = spec
-        sys.modules[private] = pkg
-    return importlib.import_module(f"{private}.{name}")
-
-
-td = _load_tables_module("table_data")
+from acausal.library.blocks.tables import table_data as td  # noqa: E402
 TableFileError = td.TableFileError
 
 
@@ -308,10 +279,8 @@ def test_csv_errors(tmp_path):
 
 @pytest.fixture
 def mat4():
-    try:
-        return importlib.import_module("acausal.result.mat4")
-    except Exception as exc:     # written by another engineer
-        pytest.skip(f"acausal.result.mat4 not importable: {exc}")
+    from acausal.result import mat4
+    return mat4
 
 
 def test_mat_table(tmp_path, mat4):

@@ -10,11 +10,7 @@ the validation and the interpolation may only raise TableFileError (and
 TableRangeError for NoExtrapolation).  Runs in a few seconds.
 """
 
-import importlib
-import importlib.util
-import sys
 import tempfile
-import types
 from pathlib import Path
 
 import numpy as np
@@ -25,28 +21,8 @@ from hypothesis import strategies as st
 ROOT = Path(__file__).resolve().parents[2]
 
 
-def _load_tables_module(name):
-    """``<package>.name`` of library/blocks/tables (see test_table_data.py)."""
-    for pkg in ("acausal.library.blocks.tables", "library.blocks.tables"):
-        try:
-            return importlib.import_module(f"{pkg}.{name}")
-        except Exception:
-            continue
-    private = "_acausal_tables_under_test"
-    if private not in sys.modules:
-        folder = ROOT / "library" / "blocks" / "tables"
-        spec = importlib.util.spec_from_file_location(
-            private, folder / "table_data.py",
-            submodule_search_locations=[str(folder)])
-        pkg = types.ModuleType(private)
-        pkg.__path__ = [str(folder)]
-        pkg.__spec__ = spec
-        sys.modules[private] = pkg
-    return importlib.import_module(f"{private}.{name}")
-
-
-td = _load_tables_module("table_data")
-ip = _load_tables_module("interpolation")
+from acausal.library.blocks.tables import table_data as td  # noqa: E402
+from acausal.library.blocks.tables import interpolation as ip  # noqa: E402
 
 SETTINGS = dict(deadline=None, database=None, derandomize=True,
                 suppress_health_check=[HealthCheck.too_slow])

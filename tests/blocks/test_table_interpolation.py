@@ -12,10 +12,7 @@ ModelicaTest.Tables.CombiTimeTable.Test1/Test4/Test9 (Dymola).
 
 import csv
 import importlib
-import importlib.util
 import math
-import sys
-import types
 from pathlib import Path
 
 import numpy as np
@@ -25,28 +22,8 @@ from scipy.interpolate import Akima1DInterpolator, PchipInterpolator
 ROOT = Path(__file__).resolve().parents[2]
 
 
-def _load_tables_module(name):
-    """``<package>.name`` of library/blocks/tables (see test_table_data.py)."""
-    for pkg in ("acausal.library.blocks.tables", "library.blocks.tables"):
-        try:
-            return importlib.import_module(f"{pkg}.{name}")
-        except Exception:
-            continue
-    private = "_acausal_tables_under_test"
-    if private not in sys.modules:
-        folder = ROOT / "library" / "blocks" / "tables"
-        spec = importlib.util.spec_from_file_location(
-            private, folder / "table_data.py",
-            submodule_search_locations=[str(folder)])
-        pkg = types.ModuleType(private)
-        pkg.__path__ = [str(folder)]
-        pkg.__spec__ = spec
-        sys.modules[private] = pkg
-    return importlib.import_module(f"{private}.{name}")
-
-
-ip = _load_tables_module("interpolation")
-td = _load_tables_module("table_data")
+from acausal.library.blocks.tables import interpolation as ip  # noqa: E402
+from acausal.library.blocks.tables import table_data as td  # noqa: E402
 TimeTable, Table1D = ip.TimeTable, ip.Table1D
 TableRangeError, TableFileError = ip.TableRangeError, td.TableFileError
 
@@ -730,11 +707,8 @@ def test_msl_reference_pointwise(short_name):
 
 @pytest.mark.parametrize("short_name", sorted(MSL_CASES))
 def test_msl_reference_tube(short_name):
-    try:
-        compare_mod = importlib.import_module("acausal.result.compare")
-        result_mod = importlib.import_module("acausal.result.result")
-    except Exception as exc:
-        pytest.skip(f"acausal.result.compare not available: {exc}")
+    compare_mod = importlib.import_module("acausal.result.compare")   # (the function of the
+    result_mod = importlib.import_module("acausal.result.result")     # same name shadows it)
     params, signals, _ = MSL_CASES[short_name]
     path, names, data = read_reference(short_name)
     tt = TimeTable(**params)
