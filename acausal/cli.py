@@ -138,7 +138,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--output", "-o", metavar="FILE",
                    help="result file, .csv or .mat (default: MODELNAME.csv here)")
     p.add_argument("--filter", type=_regex, metavar="REGEX",
-                   help="write only the variables whose name matches (re.search)")
+                   help="write only the variables whose name matches (re.search); default: "
+                        "the model's experiment variable_filter, if any ('.' writes all)")
     p.add_argument("--quiet", "-q", action="store_true", help="no progress bar, no summary")
     p.set_defaults(func=cmd_simulate)
 
@@ -787,6 +788,8 @@ def cmd_simulate(args) -> int:
                            args.tolerance, args.solver)
     except ModelError as e:
         raise CLIError(str(e), cause=e) from None
+    if args.filter is None:
+        args.filter = compiled.experiment.variable_filter
     interactive = (not args.quiet) and _isatty(sys.stderr)
     t_sim0 = _time.perf_counter()
     failure = None
@@ -795,7 +798,8 @@ def cmd_simulate(args) -> int:
         try:
             result = simulate(compiled, start_time=opts.start_time, stop_time=opts.stop_time,
                               interval=opts.interval, tolerance=opts.tolerance,
-                              solver=opts.solver, progress=bar)
+                              solver=opts.solver, progress=bar,
+                              variable_filter=args.filter)
         except SimulationError as e:
             failure, result = e, e.result
         except ModelError as e:

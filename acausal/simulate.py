@@ -37,12 +37,15 @@ def options_for(compiled: CompiledModel, start_time=None, stop_time=None, interv
 
 
 def simulate(model, *, start_time=None, stop_time=None, interval=None, tolerance=None,
-             solver=None, parameters: dict | None = None, progress=None):
+             solver=None, parameters: dict | None = None, progress=None,
+             variable_filter: str | None = None):
     """Compile (if needed) and simulate a model; returns a Result.
 
     model: a Model subclass or instance, or a CompiledModel. parameters: {name: value} for
-    Real parameters (no recompilation). Raises SimulationError (with .result, the partial
-    result) when the solver fails.
+    Real parameters (no recompilation). variable_filter: a regular expression; the result
+    holds only the variables whose name it matches (re.search), and only those are computed
+    (None: every variable). Raises SimulationError (with .result, the partial result) when
+    the solver fails.
     """
     compiled = model if isinstance(model, CompiledModel) else compile_model(model)
     sim = getattr(compiled, "_simulator", None)
@@ -51,7 +54,7 @@ def simulate(model, *, start_time=None, stop_time=None, interval=None, tolerance
         compiled._simulator = sim
     opts = options_for(compiled, start_time, stop_time, interval, tolerance, solver)
     p = parameter_vector(compiled, parameters)
-    return sim.run(opts, p, progress)
+    return sim.run(opts, p, progress, variable_filter)
 
 
 __all__ = ["simulate", "compile_model", "SimulationError", "options_for"]

@@ -46,6 +46,11 @@ class AliasModel:
     #: variable -> the equation that fixed its alias class to a constant
     fixed_by: dict = None
 
+    def guessed(self) -> frozenset:
+        """Names of the variables whose start value a modifier gave (the user's guesses):
+        the preferred tearing variables."""
+        return frozenset(n for n, v in self.variables.items() if v.start_modified)
+
     def __str__(self):
         lines = [f"after alias elimination: {len(self.variables)} variables, "
                  f"{len(self.equations)} equations, {len(self.aliases)} aliases removed"]
@@ -206,17 +211,27 @@ def eliminate_aliases(flat: FlatModel) -> AliasModel:
             subst_to.append(sign * variables[rep].sym)
             new_vars.pop(x, None)
 
-    # derivatives and pre-values of aliases follow their representatives
+    # derivatives (of any order) and pre-values of aliases follow their representatives
     for info in list(table.info.values()):
-        if info.kind in ("der", "pre") and info.base in aliases:
-            a = aliases[info.base]
-            if a.target is None:
-                val = SX(0) if info.kind == "der" else SX(a.value)
-            else:
-                tsym = table.info[a.target].sym
-                val = a.sign * (table.derivative(tsym) if info.kind == "der" else table.pre(tsym))
-            subst_from.append(info.sym)
-            subst_to.append(val)
+        if info.kind not in ("der", "pre"):
+            continue
+        base, order = info.base, 1
+        while info.kind == "der" and table.info[base].kind == "der":
+            base, order = table.info[base].base, order + 1
+        if base not in aliases:
+            continue
+        a = aliases[base]
+        if a.target is None:
+            val = SX(0) if info.kind == "der" else SX(a.value)
+        elif info.kind == "pre":
+            val = a.sign * table.pre(table.info[a.target].sym)
+        else:
+            val = table.info[a.target].sym
+            for _ in range(order):
+                val = table.derivative(val)
+            val = a.sign * val
+        subst_from.append(info.sym)
+        subst_to.append(val)
 
     def subst(exprs):
         if not subst_from or not exprs:
@@ -279,16 +294,21 @@ def _rank(v: FlatVariable, name: str, top_inputs=()):
 
 
 def _merge_attributes(members, rep_name) -> FlatVariable:
-    """The representative keeps the strongest attributes of its class (signs applied)."""
+    """The representative keeps the strongest attributes of its class (signs applied): a
+    fixed start value first, then a start value given by a modifier, then any start value
+    (in the order of _rank)."""
     rep = next(v for v, _ in members if v.name == rep_name)
     out = FlatVariable(**rep.__dict__)
     def has_start(var):
         return var.start is not None or var.start_expr is not None
 
     for v, sign in sorted(members, key=lambda m: _rank(m[0], m[0].name)):
-        if not has_start(out) and has_start(v):
+        if has_start(v) and (not has_start(out) or
+                             (v.start_modified and not out.start_modified and not out.fixed)):
+            # a start value given by a modifier beats one from a declaration
             out.start = None if v.start is None else sign * v.start
             out.start_expr = None if v.start_expr is None else sign * v.start_expr
+            out.start_modified = v.start_modified
         if v.fixed and has_start(v) and not out.fixed:
             out.start = None if v.start is None else sign * v.start
             out.start_expr = None if v.start_expr is None else sign * v.start_expr

@@ -46,6 +46,7 @@ class FlatVariable:
     causality: str
     owner: str              # full name of the declaring component ('' = the model)
     start_expr: SX | None = None   # a start value given as a parameter expression
+    start_modified: bool = False   # the start value comes from a modifier, not a declaration
 
 
 @dataclass
@@ -445,7 +446,8 @@ def _flatten(tree, table, root):
                     v.element_attr("nominal", k), v.element_attr("min", k),
                     v.element_attr("max", k), v.attrs.get("unit") or "",
                     v.attrs.get("description") or "", v.attrs.get("state_select") or "default",
-                    v.decl.causality, comp.full_name(), start_expr)
+                    v.decl.causality, comp.full_name(), start_expr,
+                    "start" in v.modified)
                 if v.decl.causality == "input" and comp is root:
                     inputs.append(name)
     flat = FlatModel(type(root).__name__, tree, variables, eqs, init_eqs, whens, asserts, [],

@@ -48,6 +48,9 @@ class ReducedModel:
     dummies: list[str] = field(default_factory=list)
     differentiated: list[tuple[str, int]] = field(default_factory=list)
     warnings: list[str] = field(default_factory=list)
+    #: the selection was made at a generic point (singular at the start values): the
+    #: simulator checks it again at the consistent initial values
+    generic_selection: bool = False
 
     def __str__(self):
         lines = [f"index reduction: {len(self.equations)} equations, {len(self.unknowns)} "
@@ -205,6 +208,7 @@ def reduce_index(am: AliasModel, start_values: dict[str, float] | None = None) -
     # Dummy derivatives ---------------------------------------------------------------------
     dummies: set[int] = set()
     warnings = []
+    generic = False
     point = _start_point(am, var_syms, start_values or {})
     flatvars = am.variables
     G = [l for l in range(len(residuals)) if order[l] >= 1 and B[l] is None]
@@ -224,6 +228,19 @@ def reduce_index(am: AliasModel, start_values: dict[str, float] | None = None) -
                 if j in lower_of else 2 * _DUMMY_PREFERENCE.get(
                     flatvars[var_base[j]].state_select, 2) + 1 for j in Z]
         chosen = _select_columns(J, pref, len(G))
+        if chosen is None and not start_values:
+            # start values of intermediate variables (positions of frames, rod vectors) are
+            # usually not consistent, often zero, where the constraint Jacobian loses rank:
+            # choose at a generic point; the simulator checks the choice again at the
+            # consistent initial values
+            J = _jacobian_at(table, [residuals[l] for l in G], [var_syms[j] for j in Z],
+                             _generic_point(am, point))
+            chosen = _select_columns(J, pref, len(G))
+            if chosen is not None and not generic:
+                generic = True
+                warnings.append("the constraint Jacobian is singular at the start values; "
+                                "states were chosen at a generic point and are checked at "
+                                "the initial values")
         if chosen is None:
             raise ModelError("the constraint equations " + "; ".join(
                 origin[l].text for l in G[:6]) + " are singular at the start values: no set "
@@ -263,7 +280,8 @@ def reduce_index(am: AliasModel, start_values: dict[str, float] | None = None) -
         raise ModelError(f"internal: index-1 system has {len(out_eqs)} equations for "
                          f"{len(unknowns)} unknowns after dummy derivative selection")
     return ReducedModel(am, out_eqs, unknowns, states, state_ders, disc_eqs, disc, chains,
-                        sorted(var_syms[j].name() for j in dummies), differentiated, warnings)
+                        sorted(var_syms[j].name() for j in dummies), differentiated, warnings,
+                        generic)
 
 
 def _order_of(j, var_syms, chains, var_base):
@@ -287,6 +305,19 @@ def _start_point(am: AliasModel, syms, start_values):
             vals[s.name()] = float(start_values[s.name()])
     vals.update(am.flat.parameters)
     return vals
+
+
+def _generic_point(am: AliasModel, point):
+    """``point`` with every variable moved to a reproducible pseudo-random value near its
+    start value (parameters kept): a point where the constraint Jacobian has its generic
+    rank."""
+    rng = np.random.default_rng(20261212)
+    out = dict(point)
+    for name in sorted(point):
+        if name not in am.flat.parameters:
+            out[name] = point[name] + rng.uniform(0.5, 1.5) * rng.choice((-1.0, 1.0)) * \
+                max(0.1, abs(point[name]))
+    return out
 
 
 def _jacobian_at(table, rows, cols, point):

@@ -105,7 +105,8 @@ def build_initial_system(reduced: ReducedModel, solver=None) -> InitialSystem:
         lines = [f"the initial system has {len(eqs)} equations for {n_u} unknowns"]
         lines += [f"  undetermined at the start: {unknowns[j].name()}" for j in under[:20]]
         raise StructuralError("\n".join(lines))
-    system = sort_and_tear(eqs, unknowns, "the initial system", solver)
+    system = sort_and_tear(eqs, unknowns, "the initial system", solver,
+                           reduced.alias.guessed())
     composed = compose_blocks(system, inline_linear=True)
     guesses = {t.name(): _start_of(variables.get(t.name())) for t in composed.z}
     checks = [(e, compose(e.residual, composed.value)) for e in redundant]

@@ -102,7 +102,8 @@ def compile_model(model, overrides: dict | None = None) -> CompiledModel:
         reduced = reduce_index(am)
         lap("index")
         solver = ExplicitSolver(tree.values)
-        system = sort_and_tear(reduced.equations, reduced.unknowns, "the model", solver)
+        system = sort_and_tear(reduced.equations, reduced.unknowns, "the model", solver,
+                               am.guessed())
         lap("sort")
         emitted = emit(reduced, system)
         lap("emit")
@@ -130,7 +131,8 @@ def reselect_states(compiled: CompiledModel, values: dict[str, float],
         if known is not None and key in known:
             return key, None
         solver = ExplicitSolver(tree.values)
-        system = sort_and_tear(reduced.equations, reduced.unknowns, "the model", solver)
+        system = sort_and_tear(reduced.equations, reduced.unknowns, "the model", solver,
+                               am.guessed())
         emitted = emit(reduced, system)
         initial = build_initial_system(reduced, ExplicitSolver(tree.values))
     timings = {"reselect": _time.perf_counter() - t0}

@@ -117,9 +117,12 @@ def solve_for(residual: SX, var: SX):
 
 
 def sort_and_tear(equations: list[FlatEquation], unknowns: list[SX],
-                  what: str = "the model", solver: ExplicitSolver | None = None
-                  ) -> SortedSystem:
-    """BLT-sort and tear; `solver` decides explicit solutions (see ExplicitSolver)."""
+                  what: str = "the model", solver: ExplicitSolver | None = None,
+                  preferred=frozenset()) -> SortedSystem:
+    """BLT-sort and tear; `solver` decides explicit solutions (see ExplicitSolver).
+
+    ``preferred``: names of unknowns to take as tearing variables first (those with a start
+    value given by a modifier: the user's guesses are where Newton should start)."""
     solver = solver or ExplicitSolver()
     n = len(unknowns)
     if len(equations) != n:
@@ -156,11 +159,14 @@ def sort_and_tear(equations: list[FlatEquation], unknowns: list[SX],
                 blocks.append(Block(tear=[unknowns[j]], residuals=[(i, residuals[i])]))
             continue
         blocks.append(_tear(members, [match[i] for i in members], inc, residuals, unknowns,
-                            lambda i, j: solver(residuals[i], unknowns[j], equations[i].text)))
+                            lambda i, j: solver(residuals[i], unknowns[j], equations[i].text),
+                            preferred))
     return SortedSystem(equations, unknowns, blocks, solver.divisors)
 
 
-def _tear(eqs, vars_, inc, residuals, unknowns, solve) -> Block:
+def _tear(eqs, vars_, inc, residuals, unknowns, solve, preferred=frozenset()) -> Block:
+    """Cellier's heuristic: solve what is explicit; otherwise tear the unknown in the most
+    open equations, a preferred one (see sort_and_tear) first."""
     vset = set(vars_)
     eq_vars = {i: [j for j in inc[i] if j in vset] for i in eqs}
     var_eqs = {j: [] for j in vars_}
@@ -192,7 +198,8 @@ def _tear(eqs, vars_, inc, residuals, unknowns, solve) -> Block:
                         progress = True
         if not unknown:
             break
-        best = max(sorted(unknown), key=lambda j: (sum(1 for i in var_eqs[j] if i in open_eqs),
+        best = max(sorted(unknown), key=lambda j: (unknowns[j].name() in preferred,
+                                                    sum(1 for i in var_eqs[j] if i in open_eqs),
                                                     -j))
         block.tear.append(unknowns[best])
         unknown.discard(best)

@@ -57,6 +57,7 @@ class VarInstance:
     shape: tuple
     elements: list            # [(full element name, SX symbol, index tuple)]
     sx: SX = None
+    modified: frozenset = frozenset()   # attributes given by a modifier (not the declaration)
 
     @property
     def role(self):
@@ -349,7 +350,9 @@ class Component:
         elif modifier is not None:
             binding = modifier
         elems = self._elements(full, decl.shape, "variable")
-        inst = VarInstance(full, self, decl, attrs, decl.shape, elems)
+        inst = VarInstance(full, self, decl, attrs, decl.shape, elems,
+                           modified=frozenset(modifier) if isinstance(modifier, dict)
+                           else frozenset())
         inst.sx = self._assemble(elems, decl.shape)
         self._variables.append(inst)
         if binding is not None:
@@ -385,7 +388,9 @@ class Experiment:
     """Simulation settings declared on a model (Modelica's experiment annotation).
 
     interval None means (stop_time - start_time)/500; solver None chooses CVODES for an ODE
-    and IDAS for a DAE.
+    and IDAS for a DAE. variable_filter (OpenModelica's variableFilter) is a regular
+    expression: the variables whose full name it matches (re.search) are written to result
+    files by default (the CLI's --filter overrides it); None writes every variable.
     """
 
     start_time: float = 0.0
@@ -393,6 +398,7 @@ class Experiment:
     interval: float | None = None
     tolerance: float = 1e-6
     solver: str | None = None
+    variable_filter: str | None = None
 
     def output_interval(self) -> float:
         if self.interval:

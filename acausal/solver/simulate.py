@@ -18,6 +18,7 @@ up to the failure.
 """
 from __future__ import annotations
 
+import re
 import time as _time
 from dataclasses import dataclass
 
@@ -30,6 +31,7 @@ from ..result import Result
 from .initialize import Initializer
 
 CHUNK = 100000          # output points per integrator call (a restart costs accuracy and time)
+MAX_DET_SIZE = 8
 CHUNK_WITH_CROSSINGS = 500   # with state events: look for crossings at least this often
 MAX_EVENT_ITERATIONS = 50
 
@@ -66,6 +68,13 @@ class Simulator:
                     "ode": ca.vertcat(*em.xdot) if em.xdot else ca.SX(0, 1)}
         if self.nz:
             self.dae["alg"] = ca.vertcat(*em.alg)
+        # time tables with timeEvents other than Always: the integrator evaluates their
+        # pieces as a function of time (see prepare_lookups)
+        self.timed_lookups = [lk for lk in em.lookups
+                              if getattr(lk[0], "timeEvents", "Always") != "Always"]
+        self._pieces = {}
+        self._lookup_range = None
+        self.dae_integrated = self.dae
         fn = em.functions()
         self.f_out = fn["outputs"]
         self.f_ode = fn["ode"]
@@ -115,9 +124,18 @@ class Simulator:
             # sign where the chosen states stop determining the rest (the selection made at
             # the start values is singular there)
             Jz = ca.jacobian(self.dae["alg"], z)
-            self.f_alg_det = ca.Function("alg_det", a, [ca.det(Jz) if self.nz <= 8 else ca.SX(1)])
-            # one Newton step on the algebraic equations (for polishing output points)
-            self.f_newton = ca.Function("alg_newton", a, [z - ca.solve(Jz, self.dae["alg"])])
+            #: the determinant is formed symbolically up to MAX_DET_SIZE iteration variables;
+            #: larger selections are not watched (f_alg_det is 1)
+            self.watch_selection = self.nz <= MAX_DET_SIZE
+            self.f_alg_det = ca.Function("alg_det", a, [ca.det(Jz) if self.watch_selection
+                                                         else ca.SX(1)])
+            # one Newton step on the algebraic equations (for polishing output points), with
+            # a numeric sparse LU (a symbolic solve grows with the cube of the loop size)
+            f_jac = ca.Function("alg_jac", a, [Jz])
+            f_res = ca.Function("alg_res", a, [self.dae["alg"]])
+            mx = [ca.MX.sym(f"a{k}", s.sparsity()) for k, s in enumerate(a)]
+            self.f_newton = ca.Function("alg_newton", mx, [mx[1] - ca.solve(
+                f_jac(*mx), f_res(*mx), "csparse")])
             g = ca.Function("g", [z, x, p, d, t], [self.dae["alg"]])
             self.alg_solver = ca.rootfinder("alg_solve", "newton", g,
                                             {"abstol": 1e-12, "max_iter": 50,
@@ -134,13 +152,55 @@ class Simulator:
         self._maps = {}
 
     # --- helpers --------------------------------------------------------------------------
+    MAP_BLOCK = 128
+
+    def mapped(self, f, n):
+        """f evaluated column by column over n columns: blocks of MAP_BLOCK columns through
+        one f.map(MAP_BLOCK) built once per function (building a map costs tens of ms; the
+        last block is padded with copies of its last column). Returns a callable of the
+        column arrays; one array per output of f (a tuple when f has several)."""
+        key = (f.name(), id(f))
+        if key not in self._maps:
+            self._maps[key] = f.map(self.MAP_BLOCK)
+        fm, B = self._maps[key], self.MAP_BLOCK
+
+        def call(*args):
+            args = [np.asarray(a, dtype=float) for a in args]
+            outs = [[] for _ in range(f.n_out())]
+            for a in range(0, n, B):
+                cols = np.minimum(np.arange(a, a + B), n - 1)
+                res = fm(*[x[:, cols] if x.shape[1] == n else x for x in args])
+                res = res if isinstance(res, tuple) else (res,)
+                for k, r in enumerate(res):
+                    outs[k].append(np.array(r)[:, :min(B, n - a)])
+            arrays = tuple(np.hstack(o) if o else np.zeros((f.size1_out(k), 0))
+                           for k, o in enumerate(outs))
+            return arrays if len(arrays) > 1 else arrays[0]
+        return call
+
     def literal(self, g):
         return np.where(self.strict, g > 0, g >= 0).astype(float)
 
     def solve_alg(self, x, z, p, d, t):
+        """The algebraic variables at (x, p, d, t), by Newton from z. The rootfinder asks for
+        residuals below 1e-12; where rounding keeps them above (large forces, many terms),
+        plain Newton steps are taken until the step itself is at rounding level."""
         if not self.nz:
             return z
-        return np.array(self.alg_solver(z, x, p, d, t)).ravel()
+        try:
+            return np.array(self.alg_solver(z, x, p, d, t)).ravel()
+        except RuntimeError:
+            pass
+        zk = np.asarray(z, dtype=float)
+        for _ in range(20):
+            zn = np.array(self.f_newton(x, zk, p, d, t)).ravel()
+            step = np.max(np.abs(zn - zk))
+            zk = zn
+            if step <= 1e-10 * (1.0 + np.max(np.abs(zk))):
+                return zk
+        raise SimulationError(f"the algebraic equations have no solution near the current "
+                              f"point at t = {t:.10g} (Newton on {self.nz} iteration "
+                              f"variables did not converge)")
 
     def integrate(self, t0, x, z, p, d, times, opts):
         if self.nx == 0:
@@ -148,8 +208,8 @@ class Simulator:
                 else np.zeros((0, len(times)))
             return np.zeros((0, len(times))), Z
         options = self._integrator_options(opts)
-        F = ca.integrator("F", opts.solver, self.dae, float(t0), list(map(float, times)),
-                          options)
+        F = ca.integrator("F", opts.solver, self.dae_integrated, float(t0),
+                          list(map(float, times)), options)
         try:
             r = F(x0=x, z0=z, p=np.concatenate([p, d]))
         except RuntimeError as err:
@@ -158,7 +218,7 @@ class Simulator:
             # IDAS' own consistent-initial-value search can fail where (x, z) is already
             # consistent (a restart between output points): start from it as it is
             options["calc_ic"] = False
-            F = ca.integrator("F", opts.solver, self.dae, float(t0),
+            F = ca.integrator("F", opts.solver, self.dae_integrated, float(t0),
                               list(map(float, times)), options)
             r = F(x0=x, z0=z, p=np.concatenate([p, d]))
         X = np.array(r["xf"]).reshape(self.nx, len(times))
@@ -172,6 +232,13 @@ class Simulator:
              "show_eval_warnings": False}
         if opts.solver == "idas":
             o["calc_ic"] = True   # consistent z and derivatives at every (re)start
+            # after index reduction the algebraic variables include dummy derivatives
+            # (accelerations, constraint forces); in large systems (more iteration variables
+            # than MAX_DET_SIZE, e.g. multibody loops) they dominate the local error estimate
+            # without adding accuracy to the states: the error test then judges the states
+            # only (IDAS' suppressalg; SP7 takes 2.2 times fewer steps)
+            o["suppress_algebraic"] = bool(self.compiled.reduced.dummies) and \
+                self.nz > MAX_DET_SIZE
         return o
 
     def crossings(self, X, Z, p, D, T):
@@ -179,7 +246,7 @@ class Simulator:
         n = len(T)
         if not len(self.strict):
             return np.zeros((0, n))
-        f = self.f_cross.map(n)
+        f = self.mapped(self.f_cross, n)
         return np.array(f(X, Z, np.tile(p[:, None], (1, n)), D, np.asarray(T)[None, :]))
 
     def mismatch(self, G, d):
@@ -200,7 +267,7 @@ class Simulator:
         Za = np.column_stack([z0, Z]) if self.nz else np.zeros((0, n + 1))
         Ta = np.concatenate([[t0], T])
         Da = np.column_stack([D[:, :1], D])
-        f = self.f_cross_slope.map(n + 1)
+        f = self.mapped(self.f_cross_slope, n + 1)
         G, dG = (np.array(v) for v in f(Xa, Za, np.tile(p[:, None], (1, n + 1)), Da,
                                         Ta[None, :]))
         bad = self.mismatch(G[:, 1:], d)
@@ -228,9 +295,10 @@ class Simulator:
         """(index of the first output point past a singular state selection, message), or
         None while the chosen states determine the algebraic variables."""
         n = len(T)
-        dets = np.array(self.f_alg_det.map(n + 1)(
+        dets = np.array(self.mapped(self.f_alg_det, n + 1)(
             np.column_stack([x0, X]), np.column_stack([z0, Z]), np.tile(p[:, None], (1, n + 1)),
-            np.tile(d[:, None], (1, n + 1)), np.concatenate([[t0], T])[None, :])).ravel()
+            self.columns_d(d, np.concatenate([[t0], T])),
+            np.concatenate([[t0], T])[None, :])).ravel()
         self._det_scale = max(self._det_scale, float(np.max(np.abs(dets))))
         limit = self.RESELECT_RATIO if self.dynamic_state_selection else 1e-5
         if getattr(self, "_sign_only", False):
@@ -254,8 +322,8 @@ class Simulator:
         """(index of the first output point where an assert(level='error') fails, message);
         asserts with level 'warning' are reported once in the result's message."""
         n = len(T)
-        ok = np.array(self.f_assert.map(n)(X, Z, np.tile(p[:, None], (1, n)),
-                                           np.tile(d[:, None], (1, n)),
+        ok = np.array(self.mapped(self.f_assert, n)(X, Z, np.tile(p[:, None], (1, n)),
+                                           self.columns_d(d, T),
                                            np.asarray(T)[None, :])) > 0.5
         for j, (_, msg, origin, level) in enumerate(self.em.asserts):
             bad = np.nonzero(~ok[j])[0]
@@ -268,6 +336,45 @@ class Simulator:
             if text not in self._warnings:
                 self._warnings.append(text)
         return None
+
+    def prepare_lookups(self, t0, tf):
+        """For the time tables evaluated inside the integrator: their pieces over [t0, tf]
+        and the DAE that picks the active piece by time (MX: a table lookup by
+        ``low(starts, t)`` around the model's SX functions)."""
+        if not self.timed_lookups or self._lookup_range == (t0, tf):
+            return
+        self._lookup_range = (t0, tf)
+        self._pieces = {id(src): src.pieces(t0, tf) for src, _, _ in self.timed_lookups}
+        x, z, p, d, t = self.em.args()
+        n_p = p.numel()
+        f = ca.Function("dae", [x, z, p, d, t],
+                        [self.dae["ode"], self.dae.get("alg", ca.SX(0, 1))])
+        X, Z = ca.MX.sym("x", self.nx), ca.MX.sym("z", self.nz)
+        P, T = ca.MX.sym("p", n_p + d.numel()), ca.MX.sym("t")
+        entries = ca.vertsplit(P[n_p:], 1)
+        for src, i_t0, idx in self.timed_lookups:
+            starts, origins, coefs, _ = self._pieces[id(src)]
+            k = ca.low(ca.DM(np.append(starts, np.inf)), T)
+            entries[i_t0] = ca.MX(ca.DM(origins))[k]
+            for (r, c), j in np.ndenumerate(np.asarray(idx)):
+                entries[j] = ca.MX(ca.DM(coefs[:, r, c]))[k]
+        ode, alg = f(X, Z, P[:n_p], ca.vertcat(*entries), T)
+        self.dae_integrated = {"x": X, "z": Z, "p": P, "t": T, "ode": ode}
+        if self.nz:
+            self.dae_integrated["alg"] = alg
+
+    def columns_d(self, d, T):
+        """The discrete values d at the times T, one column each: d itself, with the pieces
+        of the time tables evaluated inside the integrator taken at each time."""
+        D = np.tile(d[:, None], (1, len(T)))
+        for src, i_t0, idx in self.timed_lookups:
+            starts, origins, coefs, _ = self._pieces[id(src)]
+            k = np.clip(np.searchsorted(starts, np.asarray(T, dtype=float), side="right") - 1,
+                        0, len(starts) - 1)
+            idx = np.asarray(idx)
+            D[i_t0] = origins[k]
+            D[idx.ravel()] = coefs[k][:, :, :idx.shape[1]].reshape(len(k), -1).T
+        return D
 
     def update_lookups(self, d, t):
         """Set the active pieces of the time tables for the interval starting at t."""
@@ -285,7 +392,15 @@ class Simulator:
         best = np.inf
         scale = max(1.0, abs(t), abs(t_stop))
         for source, _, _ in self.em.lookups:
-            t_next = source.piece(t)[2]
+            mode = getattr(source, "timeEvents", "Always")
+            if mode == "Always":
+                t_next = source.piece(t)[2]
+            elif mode == "AtDiscontinuities":
+                starts, _, _, jumps = self._pieces[id(source)]
+                later = starts[jumps & (starts > t + 1e-12 * scale)]
+                t_next = later[0] if len(later) else np.inf
+            else:
+                continue
             if t_next > t + 1e-12 * scale:
                 best = min(best, t_next)
         if not np.any(self.affine):
@@ -397,7 +512,11 @@ class Simulator:
                              "(compile_model(model, overrides) or acausal simulate --param), "
                              "so the equations are solved another way")
 
-    def run(self, opts: SimulationOptions, p: np.ndarray, progress=None) -> Result:
+    def run(self, opts: SimulationOptions, p: np.ndarray, progress=None,
+            variable_filter: str | None = None) -> Result:
+        """Simulate with parameter values p; the result holds the variables whose name
+        matches ``variable_filter`` (re.search; None: all)."""
+        self.select_outputs(variable_filter)
         self.check_divisors(p)
         t0, tf = opts.start_time, opts.stop_time
         n_grid = int(np.floor((tf - t0) / opts.interval + 1e-9))
@@ -407,6 +526,7 @@ class Simulator:
         grid[-1] = min(grid[-1], tf)
         self._det_scale = 0.0
         self._warnings = []
+        self.prepare_lookups(t0, tf)
         t = t0
         # initialisation: fixed point of discrete values around the continuous solution
         d = self.initial_d(p)
@@ -426,7 +546,7 @@ class Simulator:
         x, z = self.initializer.solve(p, d, t)
         wall0 = _time.perf_counter()
         sim, parts, events = self, [], []
-        rows = _Rows()
+        rows = _Rows(self.columns_d)
         rows.record(t, x, z, d.copy())
         while True:
             try:
@@ -457,7 +577,8 @@ class Simulator:
                 x, z, d = new.state_from(values, sim, r.d, p, t)
                 events.append((t, "states re-selected: " + ", ".join(new.em.x_names)))
                 new._det_scale, new._warnings = 0.0, sim._warnings
-                sim, rows = new, _Rows()     # (the row at t is the previous part's last)
+                sim, rows = new, _Rows(new.columns_d)   # (the row at t is the previous
+                #                                          part's last)
                 continue
             except SimulationError as e:
                 parts.append(sim._result(rows, p, "failed", str(e), []))
@@ -483,14 +604,15 @@ class Simulator:
                                                                max(1, abs(seg_end)))]
             pts = np.append(pts, seg_end)
             state_event = None
-            # with state events or algebraic iteration variables (whose state selection is
-            # checked) look at the trajectory at least every CHUNK_WITH_CROSSINGS points
-            size = CHUNK_WITH_CROSSINGS if np.any(self.state_cross) or self.nz else CHUNK
+            # with state events or a watched state selection look at the trajectory at
+            # least every CHUNK_WITH_CROSSINGS points
+            size = CHUNK_WITH_CROSSINGS if np.any(self.state_cross) or \
+                (self.nz and self.watch_selection) else CHUNK
             for c0 in range(0, len(pts), size):
                 chunk = pts[c0:c0 + size]
                 X, Z, failure = self._integrate_safely(t, x, z, p, d, chunk, opts)
                 chunk = chunk[:X.shape[1]]
-                D = np.tile(d[:, None], (1, len(chunk)))
+                D = self.columns_d(d, chunk)
                 bad = self.changed_between(t, x, z, X, Z, p, D, chunk, d) \
                     if np.any(self.state_cross) and len(chunk) else \
                     np.zeros(len(chunk), dtype=bool)
@@ -581,6 +703,9 @@ class Simulator:
         if key == tuple(self.em.x_names):
             return self
         new = family.get(key) or Simulator(compiled)
+        if self._lookup_range is not None:
+            new.prepare_lookups(*self._lookup_range)
+        new.select_outputs(self._filter)
         family[key] = new
         new._family = family
         new._reselections = count
@@ -651,7 +776,7 @@ class Simulator:
         while t_b - t_a > resolution:
             pts = np.linspace(t_a, t_b, 17)[1:]
             X, Z = self.integrate(t_a, x_a, z_a, p, d, pts, opts)
-            D = np.tile(d[:, None], (1, len(pts)))
+            D = self.columns_d(d, pts)
             bad = self.mismatch(self.crossings(X, Z, p, D, pts), d)
             if not np.any(bad):
                 break
@@ -689,10 +814,24 @@ class Simulator:
                 t_b = hi
         return t_b, x_b, z_b
 
-    def _output_plan(self):
-        """How each result column is obtained: most are a state, an algebraic variable, a
-        discrete value or a parameter (up to sign), or a copy of another column; only the
-        rest is computed by one CasADi function mapped over the grid."""
+    def select_outputs(self, variable_filter):
+        """Result columns: the variables whose name matches the regular expression (all for
+        None). Only those are computed."""
+        if getattr(self, "_filter", None) == variable_filter and hasattr(self, "_plan"):
+            return
+        self._filter = variable_filter
+        names = self.em.out_names
+        keep = range(len(names)) if variable_filter is None else \
+            [k for k, n in enumerate(names) if re.search(variable_filter, n)]
+        self._out_index = list(keep)
+        self.result_names = [names[k] for k in keep]
+        self._plan = self._output_plan(self._out_index)
+
+    def _output_plan(self, index):
+        """How each result column (outputs ``index``) is obtained: most are a state, an
+        algebraic variable, a discrete value or a parameter (up to sign), or a copy of
+        another column; only the rest is computed by one CasADi function mapped over the
+        grid."""
         em = self.em
         where = {}
         for k, s in enumerate(em.x):
@@ -704,7 +843,7 @@ class Simulator:
         for k, s in enumerate(em.p):
             where[s.element_hash()] = ("p", k)
         plan, computed, seen = [], [], {}
-        for e in em.outputs:
+        for e in (em.outputs[k] for k in index):
             e = ca.SX(e)
             sign, base = 1.0, e
             if e.is_op(ca.OP_NEG):
@@ -725,14 +864,10 @@ class Simulator:
         return plan, f
 
     def _output_columns(self, Xm, Zm, Pm, Dm, T):
-        if not hasattr(self, "_plan"):
-            self._plan = self._output_plan()
         plan, f = self._plan
         n = len(T)
         if f.numel_out():
-            if n not in self._maps:        # a map costs ms to build: reuse it for equal grids
-                self._maps[n] = f.map(n)
-            F = np.array(self._maps[n](Xm, Zm, Pm, Dm, np.asarray(T)[None, :]))
+            F = np.array(self.mapped(f, n)(Xm, Zm, Pm, Dm, np.asarray(T)[None, :]))
         else:
             F = np.zeros((0, n))
         sources = {"x": Xm, "z": Zm, "d": Dm, "p": Pm, "f": F}
@@ -745,25 +880,23 @@ class Simulator:
         T = np.concatenate(rows.t) if rows.t else np.zeros(0)
         n = len(T)
         if n == 0:
-            data = np.zeros((0, len(self.out_names)))
+            data = np.zeros((0, len(self.result_names)))
         else:
             Xm = np.hstack(rows.x)
             Zm = np.hstack(rows.z)
             Dm = np.hstack(rows.d)
             Pm = np.tile(p[:, None], (1, n))
             if self.nz:
-                # IDAS meets the algebraic equations to its own tolerance; a few Newton steps
-                # at each output point make constraints hold to machine precision
-                step = self.f_newton.map(n)
-                Tm = np.asarray(T)[None, :]
-                for _ in range(2):
-                    Zn = np.array(step(Xm, Zm, Pm, Dm, Tm))
-                    Zm = np.where(np.isfinite(Zn), Zn, Zm)
+                # IDAS meets the algebraic equations to its own tolerance; a Newton step at
+                # each output point (quadratic convergence) makes them hold to machine
+                # precision
+                Zn = np.array(self.mapped(self.f_newton, n)(Xm, Zm, Pm, Dm, np.asarray(T)[None, :]))
+                Zm = np.where(np.isfinite(Zn), Zn, Zm)
             data = self._output_columns(Xm, Zm, Pm, Dm, T)
         fv = self.compiled.flat.variables
-        names = list(self.out_names)
-        units = {k: v.unit for k, v in fv.items() if v.unit}
-        desc = {k: v.description for k, v in fv.items() if v.description}
+        names = list(self.result_names)
+        units = {k: fv[k].unit for k in names if k in fv and fv[k].unit}
+        desc = {k: fv[k].description for k in names if k in fv and fv[k].description}
         params = dict(zip(self.em.p_names, map(float, p)))
         return Result(np.asarray(T, dtype=float), names, data, units=units, descriptions=desc,
                       parameters=params, model_name=self.compiled.name, status=status,
@@ -803,15 +936,17 @@ def parameter_vector(compiled, overrides: dict | None = None) -> np.ndarray:
 
 
 class _Rows:
-    """Result rows as blocks of columns (time, states, algebraic, discrete values)."""
+    """Result rows as blocks of columns (time, states, algebraic, discrete values);
+    ``columns_d(d, T)`` gives the discrete values at each time (Simulator.columns_d)."""
 
-    def __init__(self):
+    def __init__(self, columns_d):
         self.t, self.x, self.z, self.d = [], [], [], []
+        self.columns_d = columns_d
 
     def record_many(self, T, X, Z, d):
         self.t.append(np.asarray(T, dtype=float))
         self.x.append(X), self.z.append(Z)
-        self.d.append(np.tile(d[:, None], (1, len(T))))
+        self.d.append(self.columns_d(d, T))
 
     def record(self, t, x, z, d):
         self.record_many([t], x[:, None], z[:, None], d)

@@ -530,8 +530,13 @@ class CombiTimeTable(Block):
     t_minScaled, t_maxScaled (the same in simulation time). The table comes from ``table``
     or, with ``tableOnFile=True``, from ``fileName`` (Modelica text format "#1" with
     ``double tableName(rows, cols)``, CSV, or a MAT v4 file) and ``tableName``.
-    Every breakpoint is a time event: the active polynomial piece is a discrete-time value
-    (see acausal.lang.lookup), so y and its derivatives are exact on each piece.
+    timeEvents (MSL 4.0.0 Types.TimeEvents): Always (default) makes every breakpoint a
+    time event: the active polynomial piece is a discrete-time value (see
+    acausal.lang.lookup), so y and its derivatives are exact on each piece;
+    AtDiscontinuities stops only where the signal jumps and NoTimeEvents never: between
+    those instants the integrator evaluates the pieces as a function of time and steps over
+    the breakpoints under its error control (far fewer restarts for long tables sampled
+    densely, such as measured trajectories).
     Difference from MSL: timeScale, offset, startTime and shiftTime are structural (fixed
     when the model is compiled).
     """
@@ -551,6 +556,8 @@ class CombiTimeTable(Block):
     startTime = Parameter(0.0, structural=True, description="Output = offset for time < startTime [s]")
     shiftTime = Parameter(None, structural=True, description="Shift time of first table column "
                                                              "(default startTime) [s]")
+    timeEvents = Parameter("Always", choices=("Always", "AtDiscontinuities", "NoTimeEvents"),
+                           description="Time event handling of table interpolation")
 
     def build(self):
         from .tables.interpolation import TimeTable as Interpolation
@@ -563,7 +570,7 @@ class CombiTimeTable(Block):
             interp = Interpolation(data, columns=self.columns, smoothness=self.smoothness,
                                    extrapolation=self.extrapolation, timeScale=self.timeScale,
                                    offset=self.offset, startTime=self.startTime,
-                                   shiftTime=self.shiftTime)
+                                   shiftTime=self.shiftTime, timeEvents=self.timeEvents)
         except (TableFileError, ValueError) as err:
             raise ParameterError(self, "fileName" if self.tableOnFile else "table",
                                  str(err)) from None

@@ -948,15 +948,16 @@ class CrankWithUniversalSpherical(SlidingCrank):
         connect(self.rod.frame_ia, self.rodBody.frame_a)
 
 
-@pytest.mark.xfail(reason="compiler (index_reduction): the dummy derivatives are chosen with "
-                   "Jacobians at the start values, which are not a consistent point of this "
-                   "loop (crank T = identity while phi = 0.3): 'the constraint equations "
-                   "crank_joint.frame_b.R.w[1] = ... are singular at the start values'",
-                   strict=True)
 def test_universal_spherical_rod_closes_a_loop():
+    """The start values are not a consistent point of this loop (crank T = identity while
+    phi = 0.3): the states are chosen at a generic point; the slider-crank kinematics hold."""
     c = compile_model(CrankWithUniversalSpherical)
     res = simulate(c)
     assert res.status == "ok"
+    phi, s = res["crank_joint.phi"], res["slider.s"]
+    assert np.max(np.abs(s - (0.1 * np.cos(phi) + np.sqrt(0.09 - (0.1 * np.sin(phi)) ** 2)))) \
+        < 1e-7
+    assert phi[-1] > 2.0
 
 
 class MountedDrive(Model):

@@ -108,6 +108,7 @@ __all__ = [
     "TableRangeError",
     "SMOOTHNESS",
     "EXTRAPOLATION",
+    "TIME_EVENTS",
     "akima_slopes",
     "fritsch_butland_slopes",
     "steffen_slopes",
@@ -126,6 +127,9 @@ SMOOTHNESS = (
 #: MSL ``Modelica.Blocks.Types.Extrapolation`` names, in enumeration order
 EXTRAPOLATION = ("HoldLastPoint", "LastTwoPoints", "Periodic",
                  "NoExtrapolation")
+
+#: MSL ``Modelica.Blocks.Types.TimeEvents`` names, in enumeration order
+TIME_EVENTS = ("Always", "AtDiscontinuities", "NoTimeEvents")
 
 _SPLINES = ("ContinuousDerivative", "MonotoneContinuousDerivative1",
             "MonotoneContinuousDerivative2", "ModifiedContinuousDerivative")
@@ -444,8 +448,14 @@ class TimeTable:
     The smooth methods cannot jump, so a table with repeated times is split
     into sections at the jumps, each interpolated on its own (MSL 4.0.0
     itself rejects repeated times for the cubic methods; for tables it
-    accepts, the result is the same).  ``timeEvents`` of MSL is not a
-    parameter: :meth:`piece` always reports every breakpoint.
+    accepts, the result is the same).
+    timeEvents : str or int
+        One of :data:`TIME_EVENTS` (or the MSL code 1..3): where the solver
+        stops for a new piece. Always: at every breakpoint (MSL's default);
+        AtDiscontinuities: only where the signal jumps, the pieces between
+        are evaluated as a function of time inside the integrator
+        (:meth:`pieces`); NoTimeEvents: never. :meth:`piece` reports every
+        breakpoint whatever the setting.
     """
 
     def __init__(self, table, columns: Optional[Sequence[int]] = None,
@@ -453,8 +463,10 @@ class TimeTable:
                  extrapolation: Union[str, int] = "LastTwoPoints",
                  timeScale: float = 1.0, offset=0.0, startTime: float = 0.0,
                  shiftTime: Optional[float] = None, *,
+                 timeEvents: Union[str, int] = "Always",
                  source: Optional[str] = None):
         tab = validate_time_table(table, source)
+        self.timeEvents = _enum_name(timeEvents, TIME_EVENTS, "timeEvents")
         tab.flags.writeable = False
         self.table = tab            #: the validated table (read-only copy)
         self.smoothness = _enum_name(smoothness, SMOOTHNESS, "smoothness")
@@ -733,6 +745,34 @@ class TimeTable:
             return float(t_origin), coef, t
         t_next = float(self._E(n, k + 1)[0])
         return float(t_origin), coef, t_next
+
+    def pieces(self, t0: float, t1: float):
+        """Every piece of :meth:`piece` met from ``t0`` up to ``t1``, for evaluation as a
+        function of time (timeEvents other than Always).
+
+        Returns ``(starts, origins, coefficients, jumps)``: piece k holds on
+        [starts[k], starts[k+1]) (the last one from starts[-1] on) with
+        y = sum_j coefficients[k, :, j] * (t - origins[k])**j; ``jumps[k]`` tells
+        whether the signal jumps at starts[k] (k >= 1; False for k = 0).
+        """
+        t = float(t0)
+        starts, origins, coefs, jumps = [], [], [], []
+        while True:
+            origin, coef, t_next = self.piece(t)
+            if coefs:
+                dt = t - origins[-1]
+                left = coefs[-1] @ (dt ** np.arange(4.0))
+                right = coef @ ((t - origin) ** np.arange(4.0))
+                jumps.append(bool(np.any(np.abs(left - right) >
+                                         1e-12 * (1.0 + np.abs(right)))))
+            else:
+                jumps.append(False)
+            starts.append(t), origins.append(origin), coefs.append(coef)
+            if not t_next > t or t_next >= t1 or not math.isfinite(t_next):
+                break
+            t = t_next
+        return (np.array(starts), np.array(origins), np.array(coefs),
+                np.array(jumps, dtype=bool))
 
     def event_times(self, t0: float, t1: float) -> np.ndarray:
         """Sorted time events in ``[t0, t1]`` (both ends included).
