@@ -90,14 +90,28 @@ def read_recorded_log(path) -> tuple[np.ndarray, np.ndarray]:
     return data[:, 0], data[:, 1:]
 
 
+def _last_per_instant(t):
+    """Mask of the rows to keep so that time increases: of repeated times (an event in a
+    result, a logger writing twice) the last row."""
+    t = np.asarray(t, dtype=float)
+    keep = np.append(np.diff(t) > 0, True)
+    if np.any(np.diff(t[keep]) <= 0):
+        raise ValueError("the times of a recording must not decrease")
+    return keep
+
+
 def _simulated(result):
+    """(time, joints (N, 7), plate r_0 (N, 3), plate T (N, 3, 3)) of a result, one row per
+    instant (of the rows an event repeats, the last: the value after the event)."""
+    keep = _last_per_instant(result.time)
     joints = np.column_stack([result[f"mechanics.legs.leg[{i}].revolute.phi"]
                               for i in range(1, 7)] +
                              [result["mechanics.platform.j_vertical.phi"]])
     frame = "mechanics.platform.frame_plate"
     r0 = np.column_stack([result[f"{frame}.r_0[{k}]"] for k in (1, 2, 3)])
-    T = np.stack([[result[f"{frame}.R.T[{i},{j}]"] for j in (1, 2, 3)] for i in (1, 2, 3)])
-    return joints, r0, np.moveaxis(T, -1, 0)
+    T = np.moveaxis(np.stack([[result[f"{frame}.R.T[{i},{j}]"] for j in (1, 2, 3)]
+                              for i in (1, 2, 3)]), -1, 0)
+    return result.time[keep], joints[keep], r0[keep], T[keep]
 
 
 def run_trajectory(name: str, out: str, recorded: str | None = None,
@@ -124,14 +138,15 @@ def run_trajectory(name: str, out: str, recorded: str | None = None,
         result = err.result
     os.makedirs(os.path.join(out, "results"), exist_ok=True)
     result.write(os.path.join(out, "results", f"{name}.csv"))
-    q_model, r0, T = _simulated(result)
-    t_model = result.time
+    t_model, q_model, r0, T = _simulated(result)
 
     gains = np.append(geometry.gain, 1.0)
     if recorded is None:
         t_ref, q_ref = table[:, 0], table[:, 1:8] * gains
     else:
         t_ref, q_ref = read_recorded_log(os.path.join(recorded, f"{name}.csv"))
+        keep = _last_per_instant(t_ref)
+        t_ref, q_ref = t_ref[keep], q_ref[keep]
         depth = 0.5 * abs(np.ptp(tr.heave_signal(table)))
         flags_ref = find_flags(t_ref, (q_ref[:, :6] * geometry.gain).mean(axis=1), depth)
         flags_model = find_flags(t_model, (q_model[:, :6] * geometry.gain).mean(axis=1),

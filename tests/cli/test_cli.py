@@ -764,3 +764,22 @@ def test_python_dash_m_acausal(write, tmp_path):
                                     module="acausal")
     assert code == 0, err
     assert out.startswith("m.csv: 301 rows")
+
+
+def test_experiment_variable_filter_is_the_default_filter(write, run, tmp_path):
+    """Experiment(variable_filter=...) chooses the written columns unless --filter is given;
+    '--filter .' writes every variable."""
+    write("rcf.py", RC.replace('experiment = Experiment(stop_time=3.0, interval=0.01, '
+                               'tolerance=1e-8)',
+                               'experiment = Experiment(stop_time=3.0, interval=0.01, '
+                               'tolerance=1e-8, variable_filter=r"^c\\.v$")'))
+    code, out, err = run("simulate", "rcf.py", "-o", "d.csv")
+    assert code == 0, err
+    lines = (tmp_path / "d.csv").read_text().splitlines()
+    assert lines[0] == '"time","c.v"'
+    t, v = (float(s) for s in lines[-1].split(","))
+    assert v == pytest.approx(float(rc_voltage(t)), abs=1e-6)
+    code, out, err = run("simulate", "rcf.py", "--filter", ".", "-o", "a.csv")
+    assert code == 0, err
+    header = (tmp_path / "a.csv").read_text().splitlines()[0]
+    assert '"r.i"' in header and '"c.v"' in header
