@@ -12,9 +12,14 @@ Structure (as the published OpenModelica model, from library components only):
 * ``controlUnit`` (sp7.control.ControlUnit): the +1/-1 gains and seven DCPositionAxis
   (LimPID position loop, current loop, SignalVoltage, DC_PermanentMagnet, IdealGear);
 * ``trajectory``: CombiTimeTable reading the joint-space table (time, g_1 q_1 .. g_6 q_6,
-  q_7 [s, rad]) from the Modelica text file ``trajectoryFile`` (matrix ``joints``), linear
-  segments; the default is the test trajectory TranslationX-RotationX-RotationZ
-  (models/sp7/data, written by sp7.trajectories.write_joint_table);
+  q_7 [s, rad]) from the Modelica text file ``trajectoryFile`` (matrix ``joints``); the
+  default is the test trajectory TranslationX-RotationX-RotationZ (models/sp7/data, written
+  by sp7.trajectories.write_joint_table). Chosen: smoothness ContinuousDerivative (Akima),
+  because the rows are samples of a smooth motion: linear segments would put a slope jump
+  into the position loops every 8.3 ms, which the integrator has to resolve each time
+  (7 times more steps over the first 2 s); timeEvents AtDiscontinuities, so the run stops only where the
+  table jumps, not at each of its 120 rows per second (MSL's default Always, available
+  with --param 'timeEvents="Always"');
 * ``terminateSimulation``: ends the run at the table's last time.
 
 Geometry and the choices the publication leaves open: sp7.geometry; masses, inertias, rotor
@@ -56,6 +61,10 @@ class SP7(Model):
     trajectoryFile = Parameter(DEFAULT_TRAJECTORY, structural=True,
                                description="Modelica text file with the joint-space table "
                                            f"'{JOINT_TABLE_NAME}'")
+    timeEvents = Parameter("AtDiscontinuities",
+                           choices=("Always", "AtDiscontinuities", "NoTimeEvents"),
+                           description="Time events of the trajectory table (MSL's default "
+                                       "Always stops at each of its 120 rows per second)")
 
     def build(self):
         geometry = SP7Geometry()
@@ -67,7 +76,7 @@ class SP7(Model):
                                          columns=[2, 3, 4, 5, 6, 7, 8],
                                          extrapolation="HoldLastPoint",
                                          smoothness="ContinuousDerivative",
-                                         timeEvents="AtDiscontinuities")
+                                         timeEvents=self.timeEvents)
         self.terminateSimulation = TerminateSimulation(
             condition=time >= self.trajectory.t_max,
             terminationText="end of the trajectory table")

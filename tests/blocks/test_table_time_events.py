@@ -4,7 +4,7 @@ integrator. The three agree on a dynamic system driven by the table."""
 import numpy as np
 import pytest
 
-from acausal import Experiment, Model, Variable, connect, der
+from acausal import Experiment, Model, connect
 from acausal.library.blocks.continuous import FirstOrder
 from acausal.library.blocks.sources import CombiTimeTable
 from acausal.simulate import simulate

@@ -2,7 +2,6 @@
 and a recorded log on another clock put back on the model's by the flags."""
 from __future__ import annotations
 
-import os
 import subprocess
 import sys
 from pathlib import Path
