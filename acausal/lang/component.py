@@ -219,6 +219,11 @@ class Component:
             object.__setattr__(self, name, value)
             return
         if isinstance(value, Component) and not value._attached:
+            # a modifier of the enclosing component for this sub-component created in
+            # build() (e.g. DC_PermanentMagnet(la={"i": {"nominal": 5}})): outer ones win
+            outer = self._modifiers.pop(name, None)
+            if isinstance(outer, dict):
+                value._modifiers.update(outer)
             value._attach(self, name, self._table)
         elif isinstance(value, (list, tuple)) and value and all(
                 isinstance(v, Component) and not v._attached for v in value):

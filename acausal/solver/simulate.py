@@ -226,10 +226,27 @@ class Simulator:
             np.zeros((0, len(times)))
         return X, Z
 
+    def _absolute_tolerances(self, tol):
+        """Per variable (states, then algebraic): tol * |nominal| where the variable has a
+        nominal value (Modelica's convention), else tol * 1e-2; None when no variable has
+        one (then the scalar tol * 1e-2 applies). Used with IDAS."""
+        if not hasattr(self, "_nominals"):
+            variables = self.compiled.alias.variables
+            nominal = [getattr(variables.get(s.name()), "nominal", None)
+                       for s in list(self.em.x) + list(self.em.z)]
+            self._nominals = None if not any(nominal) else \
+                np.array([abs(float(n)) if n else np.nan for n in nominal])
+        if self._nominals is None:
+            return None
+        return np.where(np.isnan(self._nominals), tol * 1e-2, tol * self._nominals)
+
     def _integrator_options(self, opts):
         o = {"reltol": opts.tolerance, "abstol": opts.tolerance * 1e-2,
              "max_num_steps": getattr(self, "_max_steps", 100000), "print_stats": False,
              "show_eval_warnings": False}
+        atol = self._absolute_tolerances(opts.tolerance)
+        if atol is not None and opts.solver == "idas":
+            o["abstolv"] = list(atol)      # (CasADi's CVODES takes a scalar abstol only)
         if opts.solver == "idas":
             o["calc_ic"] = True   # consistent z and derivatives at every (re)start
             # after index reduction the algebraic variables include dummy derivatives

@@ -40,10 +40,18 @@ an ideal current source behind it, the published PI position controller would ac
 inertia, J s^3 + K s + K/Ti = 0, which has no s^2 term and is unstable; through a
 proportional current loop the motor's back-EMF adds the damping
 D = kPhi^2 ratio^2 / (kCurrent + Ra) at the joint. kCurrent = 0.5 Ohm (legs) gives a current
-time constant La/(kCurrent + Ra) = 0.5 ms and D = 1.1e3 N.m.s/rad; kCurrent = 1 Ohm
-(vertical) gives 3.1 ms and D = 101 N.m.s/rad (damping ratio about 0.4 with the seat).
+time constant La/(kCurrent + Ra) = 0.5 ms and D = 1.1e3 N.m.s/rad. The vertical axis needs
+kCurrent = 5 Ohm: at the fastest yaw of the test trajectories (1.97 rad/s, 234 rad/s at the
+motor) the back-EMF is 31 V, which a 1 Ohm loop could not overcome within the 17 A set-point
+limit (the seat would lag by 85 deg); 5 Ohm gives 1.2 ms, D = 38 N.m.s/rad and a yaw mode at
+-2.6 +- 22j 1/s (damping ratio 0.12 with the seat).
 
-Initialisation [``controlUnit.axis[i].positionController.initType``]: the platform starts at
+The armature currents carry their nominal current as ``nominal`` (absolute tolerance
+rtol * IaNominal): they pass through zero at every reversal of the load torque, where the
+default absolute tolerance would make the integrator resolve the set-point spline's
+third-derivative jumps at each table row (10 times more steps).
+
+Initialisation [``DCPositionAxis(steadyStateInit=...)``, structural]: the platform starts at
 rest in its steady state at the table's first row: every position controller in SteadyState
 (der of its states = 0, so the joint is at its set-point), joint speeds and accelerations
 zero, motor currents in steady state (der(ia) = 0). The integrators start with the holding
