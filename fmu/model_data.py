@@ -483,20 +483,32 @@ class ModelData:
         init_only += [SX(self.ini.guesses[s.name()]) for s in self.ini.composed.z]
         init_only += [r for _, r in self.ini.redundant]
         init_v = _vertcat(init_only)
-        used_run = [bool(ca.depends_on(run_v, p[k])) for k in range(self.np)]
-        used_init = [bool(ca.depends_on(init_v, p[k])) if init_only else False
-                     for k in range(self.np)]
+        pv = _vertcat([p[k] for k in range(self.np)])
+
+        def uses(expr):
+            """Which parameters p[k] enter expr (one structural pass, not one per k)."""
+            if expr.numel() == 0 or self.np == 0:
+                return [False] * self.np
+            return list(ca.which_depends(expr, pv, 1, False))
+        used_run = uses(run_v)
+        used_init = uses(init_v) if init_only else [False] * self.np
         # also everything the initial system uses (the DAE at t0 included)
         all_init = ca.vertcat(_vertcat(self.ini.composed.residuals), _vertcat(self.ini_x),
                               _vertcat(self.ini_z))
-        used_any_init = [bool(ca.depends_on(all_init, p[k])) for k in range(self.np)]
+        used_any_init = uses(all_init)
         pf = _vertcat(self.p_full)
+        # influence[i, j]: p_full[i] depends on the independent parameter pi_sym[j]
+        influence = ca.jacobian_sparsity(pf, _vertcat(self.pi_sym)) \
+            if self.pi_idx and pf.numel() else None
+        rows_of = {j: [] for j in range(len(self.pi_idx))}
+        if influence is not None:
+            for i, j in zip(*influence.get_triplet()):
+                rows_of[j].append(i)
         self.pi_tunable = []
         self.pc_tunable = {}
         infl = {}
         for j, k in enumerate(self.pi_idx):
-            s = self.pi_sym[j]
-            ks = [i for i in range(self.np) if ca.depends_on(pf[i], s)]
+            ks = sorted(rows_of[j])
             infl[k] = ks
             if any(used_init[i] for i in ks):
                 code = 0

@@ -232,13 +232,27 @@ class Simulator:
         one (then the scalar tol * 1e-2 applies). Used with IDAS."""
         if not hasattr(self, "_nominals"):
             variables = self.compiled.alias.variables
-            nominal = [getattr(variables.get(s.name()), "nominal", None)
+            nominal = [self._nominal_value(getattr(variables.get(s.name()), "nominal", None))
                        for s in list(self.em.x) + list(self.em.z)]
-            self._nominals = None if not any(nominal) else \
-                np.array([abs(float(n)) if n else np.nan for n in nominal])
+            self._nominals = None if all(n is None for n in nominal) else \
+                np.array([abs(n) if n else np.nan for n in nominal])
         if self._nominals is None:
             return None
         return np.where(np.isnan(self._nominals), tol * 1e-2, tol * self._nominals)
+
+    def _nominal_value(self, nominal):
+        """A nominal attribute as a number: plain, or a parameter expression evaluated at the
+        compiled parameter values (None if it cannot be)."""
+        if nominal is None or isinstance(nominal, (int, float)):
+            return None if nominal is None else float(nominal)
+        expr = ca.SX(nominal)
+        values = self.compiled.flat.parameters
+        syms = ca.symvar(expr)
+        if any(v.name() not in values for v in syms):
+            return None
+        return float(ca.evalf(ca.substitute(expr, ca.vertcat(*syms),
+                                            ca.DM([values[v.name()] for v in syms])))
+                     if syms else ca.evalf(expr))
 
     def _integrator_options(self, opts):
         o = {"reltol": opts.tolerance, "abstol": opts.tolerance * 1e-2,

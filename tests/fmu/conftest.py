@@ -6,7 +6,7 @@ import shutil
 
 import pytest
 
-from acausal.compiler.pipeline import compile_model
+from acausal.compiler.pipeline import CompiledModel, compile_model
 from acausal.fmu import export_fmu
 
 
@@ -17,7 +17,8 @@ def fmu_dir(tmp_path_factory):
 
 @pytest.fixture(scope="session")
 def build_fmu(fmu_dir):
-    """``build_fmu(key, model, fmi_version, fmu_type)``: the path of the FMU (cached)."""
+    """``build_fmu(key, model, fmi_version, fmu_type)``: the path of the FMU (cached);
+    ``model`` a Model class or instance, or a CompiledModel."""
     if shutil.which("gcc") is None and shutil.which("cc") is None:
         pytest.skip("no C compiler (gcc) to build FMU binaries")
     compiled, fmus = {}, {}
@@ -26,7 +27,8 @@ def build_fmu(fmu_dir):
         k = (key, fmi_version, fmu_type)
         if k not in fmus:
             if key not in compiled:
-                compiled[key] = compile_model(model)
+                compiled[key] = model if isinstance(model, CompiledModel) else \
+                    compile_model(model)
             path = fmu_dir / f"{key}_fmi{fmi_version}{fmu_type}.fmu"
             fmus[k] = export_fmu(compiled[key], path, fmi_version, fmu_type)
         return fmus[k]
