@@ -3,12 +3,15 @@
 For each model: compile time (all compiler stages), then simulation time of 10 s with 5000
 output points at rtol 1e-6, and the ratio to a hand-written CasADi ODE of the same system
 integrated by the same SUNDIALS solver on the same grid, in the same process (best of 5).
-Goals (issue 2): ratio <= 2 and compile < 0.5 s. Run: python bench/bench_core.py
+The ratio is printed twice: with every variable as a result column (the default of
+simulate()) and with the states only (what the hand-written run returns; the goal is judged
+on this one). Goals (issue 2): ratio <= 2 and compile < 0.5 s. Run: python bench/bench_core.py
 """
 from __future__ import annotations
 
 import math
 import pathlib
+import re
 import sys
 import time
 
@@ -124,6 +127,9 @@ def bench(name, model, hand):
     opts = options_for(compiled, stop_time=T_END, interval=T_END / N_OUT, tolerance=RTOL)
     p = parameter_vector(compiled)
     t_sim = best_of(lambda: sim.run(opts, p))
+    # like for like: the hand-written run returns its states only
+    states = "^(" + "|".join(re.escape(n) for n in compiled.emitted.x_names) + ")$"
+    t_states = best_of(lambda: sim.run(opts, p, variable_filter=states))
     dae, x0 = hand
     grid = list(np.linspace(0, T_END, N_OUT + 1)[1:])
 
@@ -133,9 +139,11 @@ def bench(name, model, hand):
         F(x0=x0)
     t_hand = best_of(run_hand)
     print(f"{name:24s} compile {t_compile * 1e3:7.1f} ms  (+ functions {t_functions * 1e3:5.1f} ms)"
-          f"  simulate {t_sim * 1e3:7.1f} ms  hand-written {t_hand * 1e3:7.1f} ms  "
-          f"ratio {t_sim / t_hand:5.2f}  [{opts.solver}, {len(compiled.emitted.x)} states]")
-    return t_compile, t_sim / t_hand
+          f"  simulate {t_sim * 1e3:7.1f} ms (states only {t_states * 1e3:6.1f} ms)  "
+          f"hand-written {t_hand * 1e3:6.1f} ms  ratio {t_sim / t_hand:5.2f} "
+          f"(states only {t_states / t_hand:5.2f})  [{opts.solver}, "
+          f"{len(compiled.emitted.x)} states]")
+    return t_compile, t_states / t_hand
 
 
 def main():
@@ -144,7 +152,8 @@ def main():
             bench("DoublePendulumMinimal", DoublePendulumMinimal, hand_double_pendulum()),
             bench("CartesianPendulum idx3", CartesianPendulum, hand_pendulum())]
     ok = all(c < 0.5 and r <= 2 for c, r in rows)
-    print("goals (compile < 0.5 s, ratio <= 2):", "met" if ok else "not met")
+    print("goals (compile < 0.5 s, ratio <= 2 with the states as result, like the "
+          "hand-written run):", "met" if ok else "not met")
     return 0
 
 
