@@ -10,13 +10,14 @@ on this one). Goals (issue 2): ratio <= 2 and compile < 0.5 s. Run: python bench
 from __future__ import annotations
 
 import math
-import pathlib
 import re
 import sys
 import time
 
 import casadi as ca
 import numpy as np
+
+from common import best_of, load_msl
 
 from acausal import Experiment, Model, Parameter, Variable, der
 from acausal.compiler.pipeline import compile_model
@@ -25,15 +26,6 @@ from acausal.solver.simulate import Simulator, parameter_vector
 
 T_END, N_OUT, RTOL = 10.0, 5000, 1e-6
 G = 9.81
-
-
-def load_first():
-    path = pathlib.Path(__file__).resolve().parents[1] / "models" / "msl" / "First.py"
-    import importlib.util
-    spec = importlib.util.spec_from_file_location("msl_first_bench", path)
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod.First
 
 
 class DoublePendulumMinimal(Model):
@@ -108,15 +100,6 @@ def hand_pendulum():
         np.array([math.atan2(0.6, 0.8), 0.0])
 
 
-def best_of(fn, n=5):
-    best = math.inf
-    for _ in range(n):
-        t0 = time.perf_counter()
-        fn()
-        best = min(best, time.perf_counter() - t0)
-    return best
-
-
 def bench(name, model, hand):
     t0 = time.perf_counter()
     compiled = compile_model(model)
@@ -126,10 +109,10 @@ def bench(name, model, hand):
     t_functions = time.perf_counter() - t0
     opts = options_for(compiled, stop_time=T_END, interval=T_END / N_OUT, tolerance=RTOL)
     p = parameter_vector(compiled)
-    t_sim = best_of(lambda: sim.run(opts, p))
+    t_sim, _ = best_of(lambda: sim.run(opts, p))
     # like for like: the hand-written run returns its states only
     states = "^(" + "|".join(re.escape(n) for n in compiled.emitted.x_names) + ")$"
-    t_states = best_of(lambda: sim.run(opts, p, variable_filter=states))
+    t_states, _ = best_of(lambda: sim.run(opts, p, variable_filter=states))
     dae, x0 = hand
     grid = list(np.linspace(0, T_END, N_OUT + 1)[1:])
 
@@ -137,7 +120,7 @@ def bench(name, model, hand):
         F = ca.integrator("F", "cvodes", dae, 0.0, grid,
                           {"reltol": RTOL, "abstol": RTOL * 1e-2})
         F(x0=x0)
-    t_hand = best_of(run_hand)
+    t_hand, _ = best_of(run_hand)
     print(f"{name:24s} compile {t_compile * 1e3:7.1f} ms  (+ functions {t_functions * 1e3:5.1f} ms)"
           f"  simulate {t_sim * 1e3:7.1f} ms (states only {t_states * 1e3:6.1f} ms)  "
           f"hand-written {t_hand * 1e3:6.1f} ms  ratio {t_sim / t_hand:5.2f} "
@@ -148,7 +131,7 @@ def bench(name, model, hand):
 
 def main():
     print(f"simulation of {T_END:g} s, {N_OUT} output points, rtol {RTOL:g}; best of 5")
-    rows = [bench("MSL First", load_first(), hand_first()),
+    rows = [bench("MSL First", load_msl("First"), hand_first()),
             bench("DoublePendulumMinimal", DoublePendulumMinimal, hand_double_pendulum()),
             bench("CartesianPendulum idx3", CartesianPendulum, hand_pendulum())]
     ok = all(c < 0.5 and r <= 2 for c, r in rows)

@@ -15,7 +15,6 @@ Run: python bench/bench_fmu.py [MODEL ...]
 """
 from __future__ import annotations
 
-import importlib.util
 import os
 import shutil
 import sys
@@ -24,6 +23,8 @@ import time
 from pathlib import Path
 
 from fmpy import simulate_fmu
+
+from common import load_msl
 
 from acausal.compiler.pipeline import compile_model
 from acausal.fmu import export_fmu
@@ -35,14 +36,6 @@ KINDS = [(2, "me"), (2, "cs"), (3, "me"), (3, "cs")]
 REPEAT = 3
 
 
-def load(name):
-    path = REPO / "models" / "msl" / f"{name}.py"
-    if not path.is_file():
-        return None
-    spec = importlib.util.spec_from_file_location(f"bench_fmu_{name}", path)
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return getattr(mod, name)
 
 
 def best(f, n=REPEAT):
@@ -60,10 +53,7 @@ def main(names):
     rows = []
     try:
         for name in names:
-            model = load(name)
-            if model is None:
-                print(f"{name}: models/msl/{name}.py does not exist, skipped")
-                continue
+            model = load_msl(name)
             t0 = time.perf_counter()
             compiled = compile_model(model)
             t_compile = time.perf_counter() - t0

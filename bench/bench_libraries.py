@@ -10,34 +10,19 @@ reported with the error and the time reached. Run: python bench/bench_libraries.
 """
 from __future__ import annotations
 
-import math
-import pathlib
 import sys
 import time
 
-from acausal.cli import load_module
+from common import best_of, load_msl
+
 from acausal.compiler.pipeline import compile_model
 from acausal.simulate import options_for
 from acausal.solver.simulate import SimulationError, Simulator, parameter_vector
 
-MODELS = pathlib.Path(__file__).resolve().parents[1] / "models" / "msl"
 DEFAULT = ("DCPM_CurrentControlled", "RobotR3_OneAxis")
 REPEAT = 3
 
 
-def load(name: str):
-    """The Model class `name` of models/msl/<name>.py (its folder on sys.path while it is
-    imported, so sibling packages such as RobotR3 are found)."""
-    return getattr(load_module(str(MODELS / f"{name}.py")), name)
-
-
-def best_of(fn, n=REPEAT):
-    best, value = math.inf, None
-    for _ in range(n):
-        t0 = time.perf_counter()
-        value = fn()
-        best = min(best, time.perf_counter() - t0)
-    return best, value
 
 
 def bench(name: str) -> dict:
@@ -50,8 +35,8 @@ def bench(name: str) -> dict:
 
 
 def _bench(name: str) -> dict:
-    model = load(name)
-    t_compile, compiled = best_of(lambda: compile_model(model))
+    model = load_msl(name)
+    t_compile, compiled = best_of(lambda: compile_model(model), REPEAT)
     t0 = time.perf_counter()
     sim = Simulator(compiled)
     t_functions = time.perf_counter() - t0
@@ -63,7 +48,7 @@ def _bench(name: str) -> dict:
             return sim.run(opts, p), None
         except SimulationError as err:
             return err.result, err
-    t_sim, (result, error) = best_of(run)
+    t_sim, (result, error) = best_of(run, REPEAT)
     reached = float(result.time[-1]) if result is not None and len(result.time) else 0.0
     simulated = reached - opts.start_time
     row = dict(name=name, compile=t_compile, functions=t_functions, simulate=t_sim,

@@ -27,7 +27,6 @@ from __future__ import annotations
 
 import argparse
 import math
-import pathlib
 import re
 import sys
 import time
@@ -35,14 +34,14 @@ import time
 import casadi as ca
 import numpy as np
 
+from common import best_of, load_msl
+
 from acausal import Experiment, Model, connect
-from acausal.cli import load_module
 from acausal.compiler.pipeline import compile_model
 from acausal.library.mechanics import multibody as mb
 from acausal.simulate import options_for
 from acausal.solver.simulate import SimulationError, Simulator, parameter_vector
 
-MODELS = pathlib.Path(__file__).resolve().parents[1] / "models" / "msl"
 RTOL = 1e-6
 G = 9.80665                    # Modelica.Constants.g_n, the World's default gravity
 ANGLE_TOL = 1e-5               # hand ODE vs acausal, max |joint angle difference| [rad]
@@ -52,18 +51,6 @@ LINK = 0.2                     # chain link length [m]
 GOAL_DP_RATIO, GOAL_FOURBAR, GOAL_N50 = 2.0, 0.3, 10.0
 
 
-def load(name: str):
-    """The Model class `name` of models/msl/<name>.py."""
-    return getattr(load_module(str(MODELS / f"{name}.py")), name)
-
-
-def best_of(fn, n):
-    best, value = math.inf, None
-    for _ in range(n):
-        t0 = time.perf_counter()
-        value = fn()
-        best = min(best, time.perf_counter() - t0)
-    return best, value
 
 
 def stages(compiled) -> str:
@@ -144,7 +131,7 @@ def signal_filter(names) -> str:
 
 
 def bench_msl(name: str, signals, n_compile=3, n_sim=5) -> dict:
-    model = load(name)
+    model = load_msl(name)
     t_compile, compiled = best_of(lambda: compile_model(model), n_compile)
     t0 = time.perf_counter()
     sim = Simulator(compiled)
