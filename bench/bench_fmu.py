@@ -30,7 +30,6 @@ from acausal.compiler.pipeline import compile_model
 from acausal.fmu import export_fmu
 from acausal.simulate import simulate
 
-REPO = Path(__file__).resolve().parents[1]
 MODELS = ["First", "PID_Controller", "DCPM_CurrentControlled", "DoublePendulum", "Fourbar1"]
 KINDS = [(2, "me"), (2, "cs"), (3, "me"), (3, "cs")]
 REPEAT = 3

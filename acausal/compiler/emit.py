@@ -48,7 +48,12 @@ class ComposedBlocks:
 
 
 def compose_blocks(system: SortedSystem, known: dict[str, SX] | None = None,
-                   inline_linear: bool = True) -> ComposedBlocks:
+                   inline_linear: bool = True, modes: frozenset = frozenset()) -> ComposedBlocks:
+    """Compose the blocks; linear loops of up to LINEAR_INLINE tearing variables are solved
+    symbolically (inline_linear), except those whose matrix depends on one of ``modes``
+    (names of discrete symbols): where a mode makes it singular (a stuck friction at the
+    start) -r0/J is 0/0, while Newton keeps the undetermined variables at their start
+    values."""
     value = dict(known or {})
     out = ComposedBlocks(value)
     for b in system.blocks:
@@ -64,7 +69,8 @@ def compose_blocks(system: SortedSystem, known: dict[str, SX] | None = None,
         tv = ca.vertcat(*b.tear)
         rv = ca.vertcat(*res)
         J = ca.jacobian(rv, tv)
-        if inline_linear and len(b.tear) <= LINEAR_INLINE and not ca.depends_on(J, tv):
+        if inline_linear and len(b.tear) <= LINEAR_INLINE and not ca.depends_on(J, tv) \
+                and not (modes and any(s.name() in modes for s in ca.symvar(J))):
             r0 = ca.substitute(rv, tv, SX.zeros(tv.shape))
             sol = -ca.solve(J, r0) if len(b.tear) > 1 else -r0 / J
             for v, _, _ in b.explicit:

@@ -18,6 +18,7 @@ up to the failure.
 """
 from __future__ import annotations
 
+import itertools
 import re
 import time as _time
 from dataclasses import dataclass
@@ -445,23 +446,143 @@ class Simulator:
         return best
 
     # --- event iteration ------------------------------------------------------------------
-    def condition_values(self, x, z, p, d, t):
+    def condition_values(self, x, z, p, d, t, slopes=True):
         """Truth values of the relations at an event instant.
 
         A relation of time whose own crossing is at this instant (within 1e-12 relative, so
         that 0.1*3 and 0.3 are the same instant) takes the value it has just after it; every
-        other relation is evaluated literally."""
+        other relation is evaluated literally.
+
+        After the initialisation the same holds for a relation of the states (not of the
+        algebraic variables) that is at its zero: where its crossing function g, moving
+        with the slope dg/dt the current discrete values give, crosses zero within the same
+        1e-12 relative of this instant, the relation takes the sign of dg/dt. A friction
+        that breaks away at rest has w = 0 up to the integration noise (1e-22) and a > 0:
+        w > 0 is then true at once (mode = Forward in the same event, as Dymola has it)
+        rather than whatever sign the noise has. (slopes=False: literally; settle falls
+        back to that where the slopes admit no consistent values, e.g. a sliding mode.)"""
         g = np.array(self.f_cross(x, z, p, d, t)).ravel()
         lit = self.literal(g)
+        scale = 1e-12 * max(1.0, abs(t))
         if np.any(self.affine):
             gt, dg = self.f_time(x, z, p, d, t)
             gt, dg = np.array(gt).ravel(), np.array(dg).ravel()
-            at = self.affine & (np.abs(gt) <= 1e-12 * max(1.0, abs(t)) * np.abs(dg)) & (dg != 0)
+            at = self.affine & (np.abs(gt) <= scale * np.abs(dg)) & (dg != 0)
+            lit[at] = (dg[at] > 0).astype(float)
+        moving = self._slope_relations()
+        if slopes and np.any(moving) and d[self.i_initial] < 0.5:
+            gs, dg = self.f_cross_slope(x, z, p, d, t)
+            gs, dg = np.array(gs).ravel(), np.array(dg).ravel()
+            at = moving & (np.abs(gs) <= scale * np.abs(dg)) & (dg != 0)
             lit[at] = (dg[at] > 0).astype(float)
         return lit
 
+    def _slope_relations(self):
+        """Relations whose right limit condition_values may take from their slope: those
+        of the states and time but not of the algebraic variables (f_cross_slope holds z)
+        nor affine in time (handled exactly)."""
+        if getattr(self, "_slope_mask", None) is None:
+            z = ca.vertcat(*self.em.z) if self.nz else None
+            self._slope_mask = np.array(
+                [not aff and (z is None or not ca.depends_on(c, z))
+                 for c, aff in zip(self.em.crossings, self.affine)], dtype=bool)
+        return self._slope_mask
+
+    def discrete_values(self, x, z, p, d, t):
+        """d with its discrete variables from the discrete equations at d's relation values.
+        The equations are sorted but evaluated together (one function of d), so a variable
+        that reads another one (locked reads startForward) would see its previous value:
+        they are evaluated again until none changes (at most their number of passes)."""
+        new = d.copy()
+        if not len(self.upd_idx):
+            return new
+        for _ in range(len(self.upd_idx) + 1):
+            vals = np.array(self.f_upd(x, z, p, new, t)).ravel()
+            if np.array_equal(vals, new[self.upd_idx]):
+                break
+            new[self.upd_idx] = vals
+        return new
+
+    #: at most 2**MAX_SEARCHED relations are tried together (see settle)
+    MAX_SEARCHED = 12
+
+    def _consistent(self, x, z, p, d, t, slopes=True):
+        """(z, d'): the algebraic variables for d and the relations and discrete variables
+        they give; d is consistent when d' == d."""
+        z = self.solve_alg(x, z, p, d, t)
+        new = d.copy()
+        if len(self.cond_idx):
+            new[self.cond_idx] = self.condition_values(x, z, p, d, t, slopes)
+        return z, self.discrete_values(x, z, p, new, t)
+
+    def settle(self, x, z, p, d, t):
+        """(z, d) with the relations, the discrete variables and the algebraic variables
+        consistent with each other for the pre() values held in d: Modelica's mixed system
+        at an event instant, which one step of the event iteration solves before pre() is
+        updated.
+
+        By fixed-point iteration; where that cycles (a light inertia stopping on
+        BearingFriction: the algebraic solution with startForward gives sa < -tau0_max, the
+        one with startBackward sa > tau0_max, and only 'locked', with both false, is
+        consistent), the combinations of the relations that change along the cycle are
+        tried, those with the fewest changes from the values at the start first, and the
+        first consistent one is taken. Relations at their zero take the value they have
+        just after the instant (condition_values); where no values are consistent that way
+        (a sliding mode: x' = if x < 1 then 1 - x else x - 3 at x = 1), they are taken
+        literally."""
+        try:
+            return self._settle(x, z, p, d, t, True)
+        except SimulationError:
+            if not np.any(self._slope_relations()):
+                raise
+        return self._settle(x, z, p, d, t, False)
+
+    def _settle(self, x, z, p, d, t, slopes):
+        start = d.copy()
+        seen = [d]
+        for _ in range(MAX_EVENT_ITERATIONS):
+            z, new = self._consistent(x, z, p, d, t, slopes)
+            if np.array_equal(new, d):
+                return z, d
+            if any(np.array_equal(new, s) for s in seen):
+                return self._search(x, z, p, start, t, seen + [new], slopes)
+            seen.append(new)
+            d = new
+        return self._search(x, z, p, start, t, seen, slopes)
+
+    def _search(self, x, z, p, start, t, cycle, slopes):
+        """The consistent combination of the relations that switch along `cycle` (see
+        settle); raises SimulationError if there is none."""
+        cond = self.cond_idx
+        states = np.array([s[cond] for s in cycle])
+        switching = np.nonzero(np.any(states != states[-1], axis=0))[0]
+        if 0 < len(switching) <= self.MAX_SEARCHED:
+            base = cycle[-1].copy()
+            combos = sorted(itertools.product((0.0, 1.0), repeat=len(switching)),
+                            key=lambda c: (int(np.sum(np.array(c) != start[cond[switching]])),
+                                           c))
+            for combo in combos:
+                trial = base.copy()
+                trial[cond[switching]] = combo
+                trial = self.discrete_values(x, z, p, trial, t)
+                try:
+                    zt, new = self._consistent(x, z, p, trial, t, slopes)
+                except SimulationError:
+                    continue
+                if np.array_equal(new, trial):
+                    return zt, trial
+        names = [self.em.crossing_text[k] for k in switching]
+        names += [self.em.d_names[k] for k in self.upd_idx
+                  if len({s[k] for s in cycle}) > 1]
+        raise SimulationError(f"the event iteration at t = {t:.10g} found no consistent "
+                              f"values of the relations and discrete variables (searched "
+                              f"{len(switching)} relations); these keep switching: " +
+                              "; ".join(names[:8]))
+
     def event_iteration(self, t, x, z, p, d, at_init=False):
-        """Returns (x, z, d, terminate_message)."""
+        """Returns (x, z, d, terminate_message). Each step solves the mixed system for the
+        current pre() values (settle), fires the when-clauses and sets pre(v) := v, until no
+        discrete value changes."""
         d = d.copy()
         x = x.copy()
         out = np.array(self.f_out(x, z, p, d, t)).ravel()
@@ -471,12 +592,8 @@ class Simulator:
         self.update_lookups(d, t)
         terminate = None
         for _ in range(MAX_EVENT_ITERATIONS):
-            z = self.solve_alg(x, z, p, d, t)
-            new = d.copy()
-            if len(self.cond_idx):
-                new[self.cond_idx] = self.condition_values(x, z, p, d, t)
-            if len(self.upd_idx):
-                new[self.upd_idx] = np.array(self.f_upd(x, z, p, new, t)).ravel()
+            z, new = self.settle(x, z, p, d, t)
+            new = new.copy()
             reinit = False
             if self.whens:
                 c_new = np.array(self.f_whencond(x, z, p, new, t)).ravel() > 0.5

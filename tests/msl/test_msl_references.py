@@ -19,11 +19,7 @@ from msl_examples import available, load_model, run_example
 
 REL = 2e-3
 #: examples that do not reproduce their reference yet, with the reason (strict: a fix shows)
-KNOWN_FAILING = {
-    "RobotR3_OneAxis": "BearingFriction stick/slip: the event iteration at the breakaway does "
-                       "not settle like Dymola's (startForward needs a second event 5.7e-13 s "
-                       "later) and IDAS fails after it",
-}
+KNOWN_FAILING: dict[str, str] = {}
 EXAMPLES = [pytest.param(n, marks=pytest.mark.xfail(reason=KNOWN_FAILING[n], strict=True))
             if n in KNOWN_FAILING else n for n in available()]
 

@@ -153,11 +153,6 @@ def _one_axis():
     return load_model("RobotR3_OneAxis")
 
 
-WHOLE_AXIS = ("RobotR3_OneAxis does not run yet: it does not compile "
-              "(test_repro_initial_equation_on_the_derivative_of_an_aliased_speed), the "
-              "initial system returns NaN (test_repro_nan_initialisation_of_a_stuck_friction) "
-              "and the event iteration cycles when the motor stops "
-              "(test_repro_friction_stop_of_a_light_inertia)")
 
 RATIO, RV0, RV1 = 210.0, 0.5, 0.1 / 130
 END_ANGLE = 2 * math.pi / 3
@@ -167,7 +162,6 @@ def one_axis():
     return simulate_example("RobotR3_OneAxis")
 
 
-@pytest.mark.xfail(reason=WHOLE_AXIS, strict=True)
 def test_axis_follows_the_path_and_reaches_the_end_angle():
     res = one_axis()
     assert res.status == "terminated"
@@ -183,7 +177,6 @@ def test_axis_follows_the_path_and_reaches_the_end_angle():
                                RATIO * phi - res["axis.gear.spring.phi_rel"], atol=1e-8)
 
 
-@pytest.mark.xfail(reason=WHOLE_AXIS, strict=True)
 def test_friction_sticks_at_the_start_slides_while_moving_and_sticks_when_the_motor_stops():
     res = one_axis()
     mode = res["axis.gear.bearingFriction.mode"]
@@ -206,7 +199,6 @@ def test_friction_sticks_at_the_start_slides_while_moving_and_sticks_when_the_mo
     assert np.all(np.abs(tau[mode == 0]) <= RV0 * (1 + 1e-9))
 
 
-@pytest.mark.xfail(reason=WHOLE_AXIS, strict=True)
 def test_mechanical_energy_balance():
     """d/dt(kinetic + spring energy) = emf power - friction and damper losses."""
     res = one_axis()
@@ -228,7 +220,6 @@ def test_mechanical_energy_balance():
                                atol=1e-9 * np.max(np.abs(P)))
 
 
-@pytest.mark.xfail(reason=WHOLE_AXIS, strict=True)
 def test_armature_power_balance():
     """Power amplifier output = armature resistor loss + inductor power + emf power."""
     res = one_axis()
@@ -273,13 +264,6 @@ def test_repro_matrix_parameter_bound_to_an_expression():
     assert [values[f"h.P[{i},{j}]"] for i in (1, 2) for j in (1, 2)] == [0, 2, 1, 3]
 
 
-NAN_INIT_BUG = (
-    "compiler (emit.compose_blocks for the initial system): a torn linear loop whose "
-    "Jacobian depends on a mode is inlined as -r0/J; in the mode where J = 0 (a stuck "
-    "BearingFriction: a_relfric = if locked then 0 else sa - ...) the initial point is 0/0 = "
-    "NaN, which the initialiser accepts; CVODES then fails at the first right-hand side. "
-    "The initial system is singular there (the stuck torque sa and the integrator state are "
-    "free together); MSL/Dymola keeps sa and the state at their start values")
 
 
 class StuckAtRest(Model):
@@ -305,18 +289,12 @@ class StuckAtRest(Model):
         connect(self.integrator.y, self.torque.tau)
 
 
-@pytest.mark.xfail(reason=NAN_INIT_BUG, strict=True)
 def test_repro_nan_initialisation_of_a_stuck_friction():
     res = simulate(StuckAtRest)
     np.testing.assert_allclose(res["integrator.y"], 0.0, atol=1e-12)
     np.testing.assert_allclose(res["friction.sa"], 0.0, atol=1e-12)
 
 
-REDUNDANT_BUG = (
-    "solver (initialisation): redundant initial equations are checked inside the first "
-    "pass of the discrete fixed point, with the discrete start values (locked = false), so "
-    "a consistent redundant equation (a = 0 of a stuck inertia) is reported as violated "
-    "(residual = tau0_max) before 'locked' has its initial value")
 
 
 class StuckAtRestFixedIntegrator(StuckAtRest):
@@ -325,18 +303,14 @@ class StuckAtRestFixedIntegrator(StuckAtRest):
 
 
 def test_repro_redundant_initial_equation_checked_before_the_modes_settle():
+    """Fixed: the initialisation used to check redundant initial equations are checked inside
+    the first pass of the discrete fixed point, with the discrete start values (locked =
+    false), so a consistent redundant equation (a = 0 of a stuck inertia) is reported as
+    violated (residual = tau0_max) before 'locked' has its initial value"""
     res = simulate(StuckAtRestFixedIntegrator)
     np.testing.assert_allclose(res["inertia.w"], 0.0, atol=1e-12)
 
 
-FRICTION_STOP_BUG = (
-    "solver (event iteration): when a light inertia on BearingFriction stops (|net torque| "
-    "< tau0_max), the fixed-point iteration over the discrete values never tries 'locked': "
-    "the algebraic solution for startForward lands at sa < -tau0_max and the one for "
-    "startBackward at sa > tau0_max (J small), so startForward/startBackward alternate "
-    "forever ('event iteration did not converge'); the discrete updates also read the "
-    "previous iteration's startForward when computing locked. Only the combination of the "
-    "relations that is consistent (all false: stuck) ends it")
 
 
 class LightStop(Model):
@@ -353,8 +327,13 @@ class LightStop(Model):
         connect(self.inertia.flange_b, self.friction.flange_a)
 
 
-@pytest.mark.xfail(reason=FRICTION_STOP_BUG, strict=True)
 def test_repro_friction_stop_of_a_light_inertia():
+    """When a light inertia on BearingFriction stops (|net torque| < tau0_max), a plain
+    fixed-point iteration over the discrete values never tries 'locked': the algebraic
+    solution for startForward lands at sa < -tau0_max and the one for startBackward at
+    sa > tau0_max (J small), so they alternate forever. Only the consistent combination of
+    the relations (all false: stuck) ends it; Simulator.settle searches the relations that
+    switch in the cycle."""
     res = simulate(LightStop)
     after = res.time > 2.1e-3
     np.testing.assert_allclose(res["inertia.w"][after], 0.0, atol=1e-8)
@@ -390,3 +369,41 @@ class AliasedSpeedAccelStart(Model):
 def test_repro_initial_equation_on_the_derivative_of_an_aliased_speed():
     res = simulate(AliasedSpeedAccelStart)
     np.testing.assert_allclose(res["phi"], 0.5 * np.cos(2 * res.time), atol=1e-5)
+
+
+class Breakaway(Model):
+    """J = 1 kg.m2 held by bearing friction (tau0 = 1 N.m, breakaway peak*tau0 = 1.5 N.m)
+    under a torque 2*t N.m: it breaks away at t = 0.75 s with a = 1.5 - 1 = 0.5 rad/s2."""
+    experiment = Experiment(stop_time=1.0, interval=0.01)
+
+    def build(self):
+        self.inertia = Inertia(J=1.0, phi={"start": 0, "fixed": True},
+                               w={"start": 0, "fixed": True})
+        self.friction = BearingFriction(tau_pos=[[0, 1.0]], peak=1.5)
+        self.torque = Torque()
+        connect(self.torque.flange, self.inertia.flange_a)
+        connect(self.inertia.flange_b, self.friction.flange_a)
+
+    def equations(self):
+        from acausal import time
+        return [self.torque.tau == 2.0 * time]
+
+
+def test_breakaway_slides_forward_in_the_same_event():
+    """At the breakaway w = 0 with a > 0: w > 0 holds just after the instant, so the event
+    iteration goes stuck -> forward at once (as Dymola's RobotR3 reference: startForward is
+    never true at an output row) rather than stopping at startForward and waiting for a
+    second event where w has become positive. (sa = 2t while stuck: the breakaway is a time
+    event here, the rule is the same for state events.)"""
+    res = simulate(Breakaway)
+    t, mode = res.time, res["friction.mode"]
+    assert np.all(res["friction.startForward"] == 0)
+    breakaway = t[np.argmax(mode != 0)]
+    assert breakaway == pytest.approx(0.75, abs=1e-9)
+    assert np.all(mode[t < breakaway] == 0) and np.all(mode[t > breakaway] == 1)
+    # one event at the breakaway, not two (t = 0.5, where sa passes tau0, is another)
+    assert [round(e, 9) for e, _ in res.events if abs(e - 0.75) < 0.01] == [0.75]
+    after = t > breakaway
+    # sliding: J*a = 2t - 1, so w = (t^2 - t) - (0.75^2 - 0.75) from the breakaway
+    np.testing.assert_allclose(res["inertia.w"][after],
+                               t[after] ** 2 - t[after] - (0.75 ** 2 - 0.75), atol=1e-6)
