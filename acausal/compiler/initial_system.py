@@ -108,7 +108,8 @@ def build_initial_system(reduced: ReducedModel, solver=None) -> InitialSystem:
     system = sort_and_tear(eqs, unknowns, "the initial system", solver,
                            reduced.alias.guessed())
     table = reduced.alias.flat.table
-    modes = frozenset(list(reduced.discrete) + [c.sym.name() for c in reduced.alias.flat.conditions]
+    modes = frozenset(list(reduced.discrete) +
+                      [c.sym.name() for c in reduced.alias.flat.conditions]
                       + [i.name for i in table.info.values() if i.kind == "pre"])
     composed = compose_blocks(system, inline_linear=True, modes=modes)
     guesses = {t.name(): _start_of(variables.get(t.name())) for t in composed.z}
