@@ -765,7 +765,8 @@ class Simulator:
                     if np.any(self.state_cross) and len(chunk) else \
                     np.zeros(len(chunk), dtype=bool)
                 if failure is not None and not np.any(bad):
-                    if self.nz and self.dynamic_state_selection and len(chunk):
+                    if self.nz and self.watch_selection and self.dynamic_state_selection \
+                            and len(chunk):
                         singular = self._singular_selection(t, x, z, X, Z, p, d, chunk)
                         k = singular[0] if singular is not None else len(chunk)
                         rows.record_many(chunk[:k], X[:, :k], Z[:, :k], d)
@@ -787,7 +788,7 @@ class Simulator:
                                                Z[:, k], opts)
                     break
                 singular = self._singular_selection(t, x, z, X, Z, p, d, chunk) \
-                    if self.nz else None
+                    if self.nz and self.watch_selection else None
                 if singular is not None and self.dynamic_state_selection:
                     k = singular[0]
                     if k > 0:
