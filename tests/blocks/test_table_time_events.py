@@ -62,3 +62,28 @@ def test_modes_agree_on_the_driven_lag(runs):
         return np.interp(grid, runs[mode].time, runs[mode]["lag.y"])
     assert np.max(np.abs(lag("AtDiscontinuities") - lag("Always"))) < 1e-6
     assert np.max(np.abs(lag("NoTimeEvents") - lag("Always"))) < 1e-4
+
+
+@pytest.mark.parametrize("options", [
+    dict(extrapolation="HoldLastPoint"),
+    dict(extrapolation="LastTwoPoints", startTime=0.5, offset=1.0),
+    dict(extrapolation="Periodic", smoothness="ConstantSegments"),
+    dict(extrapolation="Periodic", smoothness="ContinuousDerivative", timeScale=2.0,
+         shiftTime=0.3)], ids=["hold", "start-offset", "periodic-constant", "periodic-akima"])
+def test_pieces_are_the_pieces_of_piece(options):
+    """TimeTable.pieces (all at once, for the integrator) gives at every time the polynomial
+    TimeTable.piece gives there, and flags the jumps."""
+    from acausal.library.blocks.tables.interpolation import TimeTable
+    table = TimeTable(TABLE, **options)
+    starts, origins, coefs, jumps = table.pieces(0.0, 12.0)
+    powers = np.arange(4.0)
+    times = np.concatenate([np.random.default_rng(1).uniform(0.0, 12.0, 300), starts])
+    for t in times:
+        k = np.searchsorted(starts, t, side="right") - 1
+        origin, coef, _ = table.piece(t)
+        assert np.allclose(coefs[k] @ ((t - origins[k]) ** powers),
+                           coef @ ((t - origin) ** powers), rtol=0, atol=1e-13)
+    value = lambda k, t: coefs[k] @ ((t - origins[k]) ** powers)  # noqa: E731
+    for k in range(1, len(starts)):
+        stepped = not np.allclose(value(k - 1, starts[k]), value(k, starts[k]), atol=1e-12)
+        assert jumps[k] == stepped

@@ -753,26 +753,40 @@ class TimeTable:
         Returns ``(starts, origins, coefficients, jumps)``: piece k holds on
         [starts[k], starts[k+1]) (the last one from starts[-1] on) with
         y = sum_j coefficients[k, :, j] * (t - origins[k])**j; ``jumps[k]`` tells
-        whether the signal jumps at starts[k] (k >= 1; False for k = 0).
+        whether the signal jumps at starts[k] (k >= 1; False for k = 0). The pieces are
+        those of :meth:`piece` at each start (t0 and the events of :meth:`event_times` in
+        between), computed for all starts at once.
         """
-        t = float(t0)
-        starts, origins, coefs, jumps = [], [], [], []
-        while True:
-            origin, coef, t_next = self.piece(t)
-            if coefs:
-                dt = t - origins[-1]
-                left = coefs[-1] @ (dt ** np.arange(4.0))
-                right = coef @ ((t - origin) ** np.arange(4.0))
-                jumps.append(bool(np.any(np.abs(left - right) >
-                                         1e-12 * (1.0 + np.abs(right)))))
-            else:
-                jumps.append(False)
-            starts.append(t), origins.append(origin), coefs.append(coef)
-            if not t_next > t or t_next >= t1 or not math.isfinite(t_next):
-                break
-            t = t_next
-        return (np.array(starts), np.array(origins), np.array(coefs),
-                np.array(jumps, dtype=bool))
+        t0, t1 = float(t0), float(t1)
+        ev = self.event_times(t0, t1)
+        starts = np.concatenate(([t0], ev[(ev > t0) & (ev < t1)]))
+        m = len(starts)
+        coefs = np.zeros((m, self.ncols, 4))
+        origins = starts.copy()
+        coefs[:, :, 0] = self.offset                     # before startTime: the offset
+        inside = starts >= self.startTime
+        if self._single:
+            coefs[inside, :, 0] = self._row + self.offset
+        elif np.any(inside):
+            ta = starts[inside]
+            n, k = self._locate(ta, left=False)
+            self._range_check(ta, k, left=False)
+            idx = self._index(k, ta)
+            p = self._p
+            with np.errstate(over="ignore", invalid="ignore"):
+                c = p.coef[idx] * self.timeScale ** -np.arange(4.0)
+                c[:, :, 0] += self.offset
+                origins[inside] = self.shiftTime + self.timeScale * (p.origin[idx] +
+                                                                     n * self._T)
+            coefs[inside] = c
+        powers = np.arange(4.0)
+        left = np.einsum("kcj,kj->kc", coefs[:-1],
+                         (starts[1:] - origins[:-1])[:, None] ** powers)
+        right = np.einsum("kcj,kj->kc", coefs[1:],
+                          (starts[1:] - origins[1:])[:, None] ** powers)
+        jumps = np.concatenate(([False], np.any(np.abs(left - right) >
+                                                1e-12 * (1.0 + np.abs(right)), axis=1)))
+        return starts, origins, coefs, jumps
 
     def event_times(self, t0: float, t1: float) -> np.ndarray:
         """Sorted time events in ``[t0, t1]`` (both ends included).
