@@ -12,7 +12,7 @@ from .model_data import ModelData
 #: order of acm_model.h's ACM_F_* enumeration
 FUNCTIONS = ("ode", "alg", "algz", "out", "cross", "tcross", "upd", "whenc", "whenv", "pre",
              "jac", "assert", "inires", "inijac", "inipt", "iniguess", "inired", "pbind",
-             "guard")
+             "guard", "dd")
 
 GEN_BASENAME = "acm_gen"
 
@@ -138,6 +138,10 @@ def generate_model_c(md: ModelData, token: str, identifier: str) -> str:
         (I, "vr_input_d_", [v.input_d for v in md.vars], str),
         (I, "vr_start_", [v.start_idx for v in md.vars], str),
         (S, "vr_name_", [v.name for v in md.vars], cstr),
+        (I, "vr_state_", md.vr_state, str),
+        (I, "vr_der_", md.vr_der, str),
+        (I, "vr_output_", md.vr_output, str),
+        (I, "vr_u_", md.vr_u, str),
     ]
     lks = md.lookups
     piece_off, coef_off, pieces = [0], [0], [p for lk in lks for p in lk["pieces"]]

@@ -124,7 +124,7 @@ def _fmi2(md: ModelData, identifier, token, source_files, generation_tool) -> by
             "canBeInstantiatedOnlyOncePerProcess": "false",
             "canNotUseMemoryManagementFunctions": "false",
             "canGetAndSetFMUstate": "true", "canSerializeFMUstate": "true",
-            "providesDirectionalDerivative": "false"}
+            "providesDirectionalDerivative": "true"}
     if md.fmu_type == "me":
         el = ET.SubElement(root, "ModelExchange", {**caps, "completedIntegratorStepNotNeeded":
                                                    "false"})
@@ -174,7 +174,7 @@ def _fmi3(md: ModelData, identifier, token, source_files, generation_tool) -> by
     caps = {"modelIdentifier": identifier, "needsExecutionTool": "false",
             "canBeInstantiatedOnlyOncePerProcess": "false",
             "canGetAndSetFMUState": "true", "canSerializeFMUState": "true",
-            "providesDirectionalDerivatives": "false", "providesAdjointDerivatives": "false",
+            "providesDirectionalDerivatives": "true", "providesAdjointDerivatives": "false",
             "providesPerElementDependencies": "false"}
     if md.fmu_type == "me":
         ET.SubElement(root, "ModelExchange", {**caps, "needsCompletedIntegratorStep": "true",

@@ -130,6 +130,7 @@ class ModelData:
         self._tunability()
         self._variables()
         self._dependencies()
+        self._directional()
 
     # --- parameters ---------------------------------------------------------------------
     def _parameters(self):
@@ -790,6 +791,49 @@ class ModelData:
         for v, deps in zip(self.initial_unknowns, init_deps(exprs)):
             v.init_deps = [dv for dv in deps if dv is not v]
 
+    # --- directional derivatives ------------------------------------------------------------
+    def _directional(self):
+        """``dd``: forward-mode directional derivatives (CasADi ``jtimes``) of the state
+        derivatives and the outputs, and of the loop residuals, in the direction
+        (dx, du, dz) of the states, the continuous inputs and the iteration variables:
+
+            dd(x, z, p, d, t, dx, du, dz) -> ([d ode; d outputs], d alg)
+
+        The runtime eliminates z by the implicit function theorem: the first call with
+        dz = 0 gives r = g_x dx + g_u du, then dz = -g_z^-1 r (LU of ``algz``), and a
+        second call with that dz gives the total derivatives."""
+        em = self.em
+        x, z = self.x, self.z
+        self.u_d = [k for k, kind in enumerate(em.d_kinds) if kind == "input"]
+        u = _vertcat([self.d[k] for k in self.u_d])
+        sx = SX.sym("dx", self.nx)
+        su = SX.sym("du", len(self.u_d))
+        sz = SX.sym("dz", self.nz)
+        wrt = ca.vertcat(x, u, z)
+        seed = ca.vertcat(sx, su, sz)
+        ode = _vertcat(em.xdot)
+        outs = _vertcat([em.outputs[v.index] for v in self.outputs])
+        alg = _vertcat(em.alg)
+
+        def fwd(e):
+            if not e.numel() or not wrt.numel():
+                return SX.zeros(e.numel(), 1)
+            return ca.densify(ca.jtimes(e, wrt, seed))
+
+        self.functions["dd"] = ca.Function(
+            "acm_dd", [x, z, self.p, self.d, self.t, sx, su, sz],
+            [ca.vertcat(fwd(ode), fwd(outs)), fwd(alg)],
+            ["x", "z", "p", "d", "t", "dx", "du", "dz"], ["o0", "o1"])
+        u_pos = {k: i for i, k in enumerate(self.u_d)}
+        out_pos = {v.vr: i for i, v in enumerate(self.outputs)}
+        x_of = {v.vr: k for k, v in enumerate(self.state_vars)}
+        der_of = {v.vr: k for k, v in enumerate(self.der_vars)}
+        self.vr_state = [x_of.get(v.vr, -1) for v in self.vars]
+        self.vr_der = [der_of.get(v.vr, -1) for v in self.vars]
+        self.vr_output = [out_pos.get(v.vr, -1) for v in self.vars]
+        self.vr_u = [u_pos.get(v.input_d, -1) if v.input_d >= 0 and v.type == "Real" else -1
+                     for v in self.vars]
+
     # --- tables for model.c ---------------------------------------------------------------------
     def sizes(self):
         em = self.em
@@ -801,7 +845,8 @@ class ModelData:
                     nwhenv=self.when_off[-1], npre=len(self.pre_d), nzi=self.nzi,
                     nred=len(self.ini.redundant), nguard=len(self.guards),
                     nassert=len(em.asserts), nstart=len(self.start_names), nvr=len(self.vars),
-                    nev=len(self.ev_cross), ncond=len(self.cond_d))
+                    nev=len(self.ev_cross), ncond=len(self.cond_d), nu=len(self.u_d),
+                    ny=len(self.outputs))
 
     def default_values(self):
         """Numeric check of the functions at the defaults (used by the tests)."""

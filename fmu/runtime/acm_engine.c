@@ -109,6 +109,7 @@ acm_inst *acm_new(const char *name, int fmi_version, int is_cs, acm_logfn log, v
     m->x_save = zalloc(m, M->nx, sizeof(double));
     m->z_save = zalloc(m, M->nz, sizeof(double));
     m->lit = zalloc(m, M->ncross, sizeof(double));
+    m->ddw = zalloc(m, 2 * (size_t)M->nx + M->nu + 2 * (size_t)M->nz + M->ny, sizeof(double));
     m->piv = zalloc(m, imax(M->nzi, M->nz), sizeof(int));
     m->assert_warned = zalloc(m, M->nassert, sizeof(int));
     m->lk_active = zalloc(m, M->nlookup, sizeof(int));
@@ -127,7 +128,7 @@ acm_inst *acm_new(const char *name, int fmi_version, int is_cs, acm_logfn log, v
     if (!m->x || !m->z || !m->pi || !m->p || !m->d || !m->start || !m->out || !m->xdot ||
         !m->ev || !m->guard || !m->dnew || !m->dprev || !m->vals || !m->tmp || !m->tmp2 ||
         !m->cross || !m->dcross || !m->zi || !m->zi_try || !m->ri || !m->ri_try || !m->Ji ||
-        !m->x_save || !m->z_save || !m->lit || !m->piv || !m->assert_warned || !m->lk_active || !m->arg || !m->res || !m->iw ||
+        !m->x_save || !m->z_save || !m->lit || !m->ddw || !m->piv || !m->assert_warned || !m->lk_active || !m->arg || !m->res || !m->iw ||
         !m->w || (is_cs && acm_integ_alloc(m) != 0)) {
         m->magic = ACM_MAGIC;
         acm_free(m);
@@ -151,7 +152,7 @@ void acm_free(acm_inst *m)
     f(m->x); f(m->z); f(m->pi); f(m->p); f(m->d); f(m->start); f(m->out); f(m->xdot);
     f(m->ev); f(m->guard); f(m->dnew); f(m->dprev); f(m->vals); f(m->tmp); f(m->tmp2);
     f(m->cross); f(m->dcross); f(m->zi); f(m->zi_try); f(m->ri); f(m->ri_try); f(m->Ji);
-    f(m->x_save); f(m->z_save); f(m->lit); f(m->piv); f(m->assert_warned); f(m->lk_active); f((void *)m->arg); f(m->res);
+    f(m->x_save); f(m->z_save); f(m->lit); f(m->ddw); f(m->piv); f(m->assert_warned); f(m->lk_active); f((void *)m->arg); f(m->res);
     f(m->iw); f(m->w); f(m->name);
     m->magic = 0;
     f(m);
@@ -949,6 +950,116 @@ int acm_do_step(acm_inst *m, double tc, double h, int *terminate)
     acm_invalidate(m);
     m->z_valid = 1;   /* the integrator leaves z consistent with x at t_end */
     if (acm_check_asserts(m)) return ACM_ERROR;
+    return ACM_OK;
+}
+
+/* --- directional derivatives ------------------------------------------------------------ */
+
+/* ACM_F_DD at the current point in the direction (sx, su, sz): o0 = [d ode; d outputs],
+ * o1 = d alg */
+static int dd_call(acm_inst *m, const double *sx, const double *su, const double *sz,
+                   double *o0, double *o1)
+{
+    const double *a[8];
+    double *r[2];
+    double t = m->t;
+    a[0] = m->x; a[1] = m->z; a[2] = m->p; a[3] = m->d; a[4] = &t;
+    a[5] = sx; a[6] = su; a[7] = sz;
+    r[0] = o0; r[1] = o1;
+    return acm_call(m, ACM_F_DD, a, 8, r, 2);
+}
+
+/* sensitivity = J seed, J the partial derivatives of the unknowns (state derivatives,
+ * outputs) with respect to the knowns (states, continuous Real inputs) at the current point.
+ * The iteration variables z of the torn loops depend on x and u through 0 = g(x, u, z):
+ * dz = -g_z^-1 (g_x dx + g_u du) (implicit function theorem, LU of g_z), then
+ * d f = f_x dx + f_u du + f_z dz, all products exact (CasADi forward mode). */
+int acm_directional_derivative(acm_inst *m, const char *fn, const unsigned *unknown,
+                               size_t n_unknown, const unsigned *known, size_t n_known,
+                               const double *seed, double *sensitivity)
+{
+    const acm_model_t *M = m->M;
+    int nx = M->nx, nz = M->nz, nu = M->nu, k;
+    double *sx = m->ddw, *su = sx + nx, *sz = su + nu, *o0 = sz + nz, *o1 = o0 + nx + M->ny;
+    size_t i;
+    if (m->state == ACM_S_INSTANTIATED || m->state == ACM_S_INIT) {
+        acm_log(m, ACM_ERROR, "logStatusError", "%s: directional derivatives are provided "
+                "after the initialisation (Event, Continuous-Time or Step Mode), not in %s",
+                fn, acm_state_name(m->state));
+        return ACM_ERROR;
+    }
+    if (m->state == ACM_S_ERROR) {
+        acm_log(m, ACM_ERROR, "logStatusError", "%s: the FMU is in the error state after a "
+                "failure", fn);
+        return ACM_ERROR;
+    }
+    if ((n_unknown && (!unknown || !sensitivity)) || (n_known && (!known || !seed))) {
+        acm_log(m, ACM_ERROR, "logStatusError", "%s: NULL value reference, seed or "
+                "sensitivity array", fn);
+        return ACM_ERROR;
+    }
+    for (k = 0; k < nx; k++) sx[k] = 0.0;
+    for (k = 0; k < nu; k++) su[k] = 0.0;
+    for (k = 0; k < nz; k++) sz[k] = 0.0;
+    for (i = 0; i < n_known; i++) {
+        unsigned r = known[i];
+        if (r >= (unsigned)M->nvr) {
+            acm_log(m, ACM_ERROR, "logStatusError", "%s: invalid value reference %u of a known "
+                    "(the model has %d)", fn, r, M->nvr);
+            return ACM_ERROR;
+        }
+        if (!isfinite(seed[i])) {
+            acm_log(m, ACM_ERROR, "logStatusError", "%s: the seed %g of %s is not finite", fn,
+                    seed[i], M->vr_name[r]);
+            return ACM_ERROR;
+        }
+        if (M->vr_state[r] >= 0) sx[M->vr_state[r]] += seed[i];
+        else if (M->vr_u[r] >= 0) su[M->vr_u[r]] += seed[i];
+        else {
+            acm_log(m, ACM_ERROR, "logStatusError", "%s: %s (value reference %u) is not a "
+                    "known of the directional derivatives (a continuous state or a Real "
+                    "input)", fn, M->vr_name[r], r);
+            return ACM_ERROR;
+        }
+    }
+    for (i = 0; i < n_unknown; i++) {
+        unsigned r = unknown[i];
+        if (r >= (unsigned)M->nvr) {
+            acm_log(m, ACM_ERROR, "logStatusError", "%s: invalid value reference %u of an "
+                    "unknown (the model has %d)", fn, r, M->nvr);
+            return ACM_ERROR;
+        }
+        if (M->vr_der[r] < 0 && M->vr_output[r] < 0) {
+            acm_log(m, ACM_ERROR, "logStatusError", "%s: %s (value reference %u) is not an "
+                    "unknown of the directional derivatives (a state derivative or an "
+                    "output)", fn, M->vr_name[r], r);
+            return ACM_ERROR;
+        }
+    }
+    if (acm_solve_alg(m)) return ACM_ERROR;
+    if (nz) {
+        double *J = m->Ji;
+        const double *a[5];
+        double *res[1];
+        double t = m->t;
+        if (dd_call(m, sx, su, sz, o0, o1)) return ACM_ERROR;
+        a[0] = m->x; a[1] = m->z; a[2] = m->p; a[3] = m->d; a[4] = &t;
+        res[0] = J;
+        if (acm_call(m, ACM_F_ALGZ, a, 5, res, 1)) return ACM_ERROR;
+        if (acm_lu(nz, J, m->piv)) {
+            acm_log(m, ACM_ERROR, "logStatusError", "%s: t = %.10g: the Jacobian of the "
+                    "algebraic loop (iteration variable %s, ...) is singular", fn, m->t,
+                    M->z_name[0]);
+            return ACM_ERROR;
+        }
+        for (k = 0; k < nz; k++) sz[k] = -o1[k];
+        acm_lu_solve(nz, J, m->piv, sz);
+    }
+    if (dd_call(m, sx, su, sz, o0, o1)) return ACM_ERROR;
+    for (i = 0; i < n_unknown; i++) {
+        unsigned r = unknown[i];
+        sensitivity[i] = M->vr_der[r] >= 0 ? o0[M->vr_der[r]] : o0[nx + M->vr_output[r]];
+    }
     return ACM_OK;
 }
 

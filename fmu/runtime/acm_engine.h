@@ -58,7 +58,7 @@ typedef struct acm_inst {
 
     double *x, *z, *pi, *p, *d, *start, *out, *xdot, *ev, *guard;
     double *dnew, *dprev, *vals, *tmp, *tmp2, *cross, *dcross, *zi, *zi_try, *ri, *ri_try,
-           *Ji, *x_save, *z_save, *lit;
+           *Ji, *x_save, *z_save, *lit, *ddw;
     int *piv, *assert_warned, *lk_active;
     /* CasADi work */
     const double **arg;
@@ -101,6 +101,12 @@ double acm_next_time_event(acm_inst *m);
 int acm_check_asserts(acm_inst *m);
 int acm_do_step(acm_inst *m, double tc, double h, int *terminate);
 void acm_invalidate(acm_inst *m);
+
+/* directional derivatives of state derivatives and outputs (unknowns) with respect to
+ * states and continuous inputs (knowns), z of the torn loops eliminated */
+int acm_directional_derivative(acm_inst *m, const char *fn, const unsigned *unknown,
+                               size_t n_unknown, const unsigned *known, size_t n_known,
+                               const double *seed, double *sensitivity);
 
 /* value access by value reference (type checked) */
 int acm_get_real(acm_inst *m, const unsigned *vr, size_t n, double *v, int expect_type);

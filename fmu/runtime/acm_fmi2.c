@@ -445,17 +445,17 @@ FMI2_EXPORT fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte s
     return fmi2OK;
 }
 
+/* partial derivatives of state derivatives and outputs with respect to states and
+ * continuous inputs (the unknowns and knowns of ModelStructure), after the initialisation */
 FMI2_EXPORT fmi2Status fmi2GetDirectionalDerivative(fmi2Component c,
         const fmi2ValueReference vUnknown_ref[], size_t nUnknown,
         const fmi2ValueReference vKnown_ref[], size_t nKnown, const fmi2Real dvKnown[],
         fmi2Real dvUnknown[])
 {
     GET("fmi2GetDirectionalDerivative");
-    (void)vUnknown_ref; (void)nUnknown; (void)vKnown_ref; (void)nKnown; (void)dvKnown;
-    (void)dvUnknown;
-    acm_log(m, ACM_ERROR, "logStatusError", "fmi2GetDirectionalDerivative is not provided "
-            "(providesDirectionalDerivative=false)");
-    return done(m, ACM_ERROR);
+    return done(m, acm_directional_derivative(m, "fmi2GetDirectionalDerivative", vUnknown_ref,
+                                              nUnknown, vKnown_ref, nKnown, dvKnown,
+                                              dvUnknown));
 }
 
 /* --- Model Exchange --------------------------------------------------------------------------- */

@@ -588,15 +588,23 @@ FMI3_EXPORT fmi3Status fmi3DeserializeFMUState(fmi3Instance instance,
     return fmi3OK;
 }
 
+/* partial derivatives of state derivatives and outputs with respect to states and
+ * continuous inputs (the unknowns and knowns of ModelStructure), after the initialisation */
 FMI3_EXPORT fmi3Status fmi3GetDirectionalDerivative(fmi3Instance instance,
         const fmi3ValueReference unknowns[], size_t nUnknowns,
         const fmi3ValueReference knowns[], size_t nKnowns, const fmi3Float64 seed[],
         size_t nSeed, fmi3Float64 sensitivity[], size_t nSensitivity)
 {
     GET("fmi3GetDirectionalDerivative");
-    (void)unknowns; (void)nUnknowns; (void)knowns; (void)nKnowns; (void)seed; (void)nSeed;
-    (void)sensitivity; (void)nSensitivity;
-    return unsupported(m, "fmi3GetDirectionalDerivative (providesDirectionalDerivatives=false)");
+    if (nSeed != nKnowns || nSensitivity != nUnknowns) {
+        acm_log(m, ACM_ERROR, "logStatusError", "fmi3GetDirectionalDerivative: %u seeds for %u "
+                "knowns and %u sensitivities for %u unknowns (the sizes must agree: this FMU "
+                "has scalar variables only)", (unsigned)nSeed, (unsigned)nKnowns,
+                (unsigned)nSensitivity, (unsigned)nUnknowns);
+        return done(m, ACM_ERROR);
+    }
+    return done(m, acm_directional_derivative(m, "fmi3GetDirectionalDerivative", unknowns,
+                                              nUnknowns, knowns, nKnowns, seed, sensitivity));
 }
 
 FMI3_EXPORT fmi3Status fmi3GetAdjointDerivative(fmi3Instance instance,

@@ -35,6 +35,8 @@ enum {
     ACM_F_INIRED,   /* redundant initial equations (must be 0 at the solution) */
     ACM_F_PBIND,    /* all parameters from the independent ones */
     ACM_F_GUARD,    /* parameter checks (min, max, nonzero, validate()) */
+    ACM_F_DD,       /* (x, z, p, d, t, dx, du, dz) -> ([d ode; d outputs], d alg): forward
+                     * directional derivatives in the direction (dx, du, dz) */
     ACM_NFN
 };
 
@@ -51,6 +53,7 @@ typedef struct {
     const char *token;          /* GUID / instantiation token */
     int nx, nz, np, npi, nd, nout, ncross, nupd, nwhen, nwhenv, npre, nzi, nred, nguard,
         nassert, nstart, nvr, nev, ncond, nlookup, nconst, nconststr;
+    int nu, ny;                 /* continuous inputs (d[kind input]), outputs */
     const acm_fn *fn;
     const acm_fn_work *fn_work;
     /* parameters */
@@ -100,6 +103,10 @@ typedef struct {
     const int *vr_input_d;      /* d index of a top-level input, or -1 */
     const int *vr_start;        /* index in the start vector (settable start), or -1 */
     const char *const *vr_name;
+    /* directional derivatives: per value reference the state index (vr is a state), the
+     * state index of the derivative (vr is der(x)), the position among the outputs and
+     * among the inputs of ACM_F_DD, or -1 */
+    const int *vr_state, *vr_der, *vr_output, *vr_u;
     const double *const_value;  /* structural parameters (constants): numbers */
     const char *const *const_string;  /* and strings */
     double default_tolerance;
