@@ -39,7 +39,7 @@ class EventHandling:
         if not len(self.strict):
             return np.zeros((0, n))
         f = self.mapped(self.f_cross, n)
-        return np.array(f(X, Z, np.tile(p[:, None], (1, n)), D, np.asarray(T)[None, :]))
+        return np.array(f(X, Z, p[:, None], D, np.asarray(T)[None, :]))
 
 
     def mismatch(self, G, d):
@@ -62,7 +62,7 @@ class EventHandling:
         Ta = np.concatenate([[t0], T])
         Da = np.column_stack([D[:, :1], D])
         f = self.mapped(self.f_cross_slope, n + 1)
-        G, dG = (np.array(v) for v in f(Xa, Za, np.tile(p[:, None], (1, n + 1)), Da,
+        G, dG = (np.array(v) for v in f(Xa, Za, p[:, None], Da,
                                         Ta[None, :]))
         bad = self.mismatch(G[:, 1:], d)
         h = np.diff(Ta)

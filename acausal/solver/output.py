@@ -94,7 +94,7 @@ class ResultAssembly:
             Xm = np.hstack(rows.x)
             Zm = np.hstack(rows.z)
             Dm = np.hstack(rows.d)
-            Pm = np.tile(p[:, None], (1, n))
+            Pm = p[:, None]
             if self.nz:
                 # IDAS meets the algebraic equations to its own tolerance; a Newton step at
                 # each output point (quadratic convergence) makes them hold to machine

@@ -268,7 +268,7 @@ class Simulator(EventHandling, TimeTables, ResultAssembly):
         None while the chosen states determine the algebraic variables."""
         n = len(T)
         dets = np.array(self.mapped(self.f_alg_det, n + 1)(
-            np.column_stack([x0, X]), np.column_stack([z0, Z]), np.tile(p[:, None], (1, n + 1)),
+            np.column_stack([x0, X]), np.column_stack([z0, Z]), p[:, None],
             self.columns_d(d, np.concatenate([[t0], T])),
             np.concatenate([[t0], T])[None, :])).ravel()
         self._det_scale = max(self._det_scale, float(np.max(np.abs(dets))))
@@ -294,7 +294,7 @@ class Simulator(EventHandling, TimeTables, ResultAssembly):
         """(index of the first output point where an assert(level='error') fails, message);
         asserts with level 'warning' are reported once in the result's message."""
         n = len(T)
-        ok = np.array(self.mapped(self.f_assert, n)(X, Z, np.tile(p[:, None], (1, n)),
+        ok = np.array(self.mapped(self.f_assert, n)(X, Z, p[:, None],
                                            self.columns_d(d, T),
                                            np.asarray(T)[None, :])) > 0.5
         for j, (_, msg, origin, level) in enumerate(self.em.asserts):
