@@ -68,8 +68,10 @@ def compose_blocks(system: SortedSystem, known: dict[str, SX] | None = None,
         res = [compose(r, value) for _, r in b.residuals]
         tv = ca.vertcat(*b.tear)
         rv = ca.vertcat(*res)
-        J = ca.jacobian(rv, tv)
-        if inline_linear and len(b.tear) <= LINEAR_INLINE and not ca.depends_on(J, tv) \
+        # (the Jacobian only where the loop may be inlined: a large loop's is not needed)
+        small = inline_linear and len(b.tear) <= LINEAR_INLINE
+        J = ca.jacobian(rv, tv) if small else None
+        if small and not ca.depends_on(J, tv) \
                 and not (modes and any(s.name() in modes for s in ca.symvar(J))):
             r0 = ca.substitute(rv, tv, SX.zeros(tv.shape))
             sol = -ca.solve(J, r0) if len(b.tear) > 1 else -r0 / J
@@ -218,9 +220,11 @@ def emit(reduced, system: SortedSystem) -> EmittedSystem:
             expr = _value_of(name, known, am, table)
         out_names.append(name)
         outputs.append(expr)
+    listed = set(out_names)
     for s in list(reduced.state_derivatives) + [u for u in reduced.unknowns
                                                 if table.info[u.name()].kind == "der"]:
-        if s.name() not in out_names:
+        if s.name() not in listed:
+            listed.add(s.name())
             out_names.append(s.name())
             outputs.append(value.get(s.name(), s))
 

@@ -23,6 +23,7 @@ from dataclasses import dataclass, field
 
 import casadi as ca
 import numpy as np
+from threadpoolctl import threadpool_limits
 
 from ..lang.component import ModelError
 from ..lang.expressions import SX, time as TIME
@@ -321,6 +322,9 @@ def _generic_point(am: AliasModel, point):
 
 
 def _jacobian_at(table, rows, cols, point):
+    """The Jacobian of rows by cols at point, as a sparse matrix (CSC) of its structural
+    non-zeros (their values may still be 0 or NaN there)."""
+    import scipy.sparse
     x = ca.vertcat(*cols)
     J = ca.jacobian(ca.vertcat(*rows), x)
     free = [s for s in ca.symvar(J)]
@@ -337,34 +341,52 @@ def _jacobian_at(table, rows, cols, point):
             vals.append(1.0)
         else:
             vals.append(0.0)
-    return np.array(f(vals) if free else f([]), dtype=float)
+    out = f(vals) if free else f([])
+    sp = out.sparsity()
+    data = np.array(out.nonzeros(), dtype=float)
+    return scipy.sparse.csc_matrix((data, np.array(sp.row(), dtype=np.int64),
+                                    np.array(sp.colind(), dtype=np.int64)),
+                                   shape=(sp.size1(), sp.size2()))
 
 
 def _select_columns(J, pref, m):
-    """Choose m columns of J (m rows) forming a non-singular block.
+    """Choose m columns of J (m rows; a sparse matrix) forming a non-singular block.
 
     The rows and columns split into independent groups (connected components of the
     non-zero pattern: one per mechanism or drive train, typically); in each group, columns
     are taken by preference class (lowest first) and within a class by QR with column
-    pivoting (largest pivots first)."""
+    pivoting (largest pivots first), on the group's dense block."""
     import scipy.sparse
     import scipy.sparse.csgraph
+    J = scipy.sparse.csr_matrix(J)
+    J.sort_indices()
     rows, cols = J.shape
-    nz = np.abs(J) > 0
-    graph = scipy.sparse.bmat([[None, scipy.sparse.csr_matrix(nz)],
-                               [scipy.sparse.csr_matrix(nz.T), None]])
+    nz = J.copy()
+    nz.data = np.abs(nz.data) > 0
+    nz.eliminate_zeros()
+    nz = scipy.sparse.csr_matrix(nz, dtype=bool)
+    graph = scipy.sparse.bmat([[None, nz], [scipy.sparse.csr_matrix(nz.T), None]])
     n_comp, label = scipy.sparse.csgraph.connected_components(graph, directed=False)
     chosen = []
-    for c in range(n_comp):
-        r_idx = np.nonzero(label[:rows] == c)[0]
-        c_idx = np.nonzero(label[rows:] == c)[0]
-        if not len(r_idx):
-            continue
-        sub = _select_in_group(J[np.ix_(r_idx, c_idx)], [pref[k] for k in c_idx], len(r_idx))
-        if sub is None:
-            return None
-        chosen += [int(c_idx[k]) for k in sub]
+    with _single_threaded_blas():
+        for c in range(n_comp):
+            r_idx = np.nonzero(label[:rows] == c)[0]
+            c_idx = np.nonzero(label[rows:] == c)[0]
+            if not len(r_idx):
+                continue
+            block = J[r_idx][:, c_idx].toarray()
+            sub = _select_in_group(block, [pref[k] for k in c_idx], len(r_idx))
+            if sub is None:
+                return None
+            chosen += [int(c_idx[k]) for k in sub]
     return chosen if len(chosen) == m else None
+
+
+def _single_threaded_blas():
+    """Run the selection's QR factorizations on one BLAS thread: the matrices are small
+    (a few hundred rows), where OpenBLAS's threads only add synchronisation, which on a
+    loaded machine made them 10-100 times slower. (The results do not depend on it.)"""
+    return threadpool_limits(limits=1, user_api="blas")
 
 
 def _select_in_group(J, pref, m):

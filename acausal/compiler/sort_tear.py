@@ -14,6 +14,7 @@ variables is decided when it is emitted.
 """
 from __future__ import annotations
 
+import heapq
 from dataclasses import dataclass, field
 
 import casadi as ca
@@ -166,15 +167,30 @@ def sort_and_tear(equations: list[FlatEquation], unknowns: list[SX],
 
 def _tear(eqs, vars_, inc, residuals, unknowns, solve, preferred=frozenset()) -> Block:
     """Cellier's heuristic: solve what is explicit; otherwise tear the unknown in the most
-    open equations, a preferred one (see sort_and_tear) first."""
+    open equations, a preferred one (see sort_and_tear) first.
+
+    The assignment passes scan the open equations in order, each pass taking every equation
+    left with one unknown that it can be solved for, until a pass assigns nothing. This is
+    done with counters instead of re-scanning: ``left[i]`` unknowns of equation i remain,
+    and the equations that reach one unknown are queued by their position, in the current
+    pass if the scan has not passed them yet, else in the next one (the same order of
+    assignments, and of calls of ``solve``, as a full scan of every pass)."""
     vset = set(vars_)
     eq_vars = {i: [j for j in inc[i] if j in vset] for i in eqs}
     var_eqs = {j: [] for j in vars_}
     for i in eqs:
         for j in eq_vars[i]:
             var_eqs[j].append(i)
+    pos = {i: k for k, i in enumerate(eqs)}
     unknown = set(vars_)
-    open_eqs = list(eqs)
+    is_open = [True] * len(eqs)                 # by position
+    left = {i: len(eq_vars[i]) for i in eqs}    # unknowns of i not yet assigned or torn
+    n_open = {j: len(var_eqs[j]) for j in vars_}  # open equations that contain j
+    pref = {j: unknowns[j].name() in preferred for j in vars_}
+    # tearing candidates: max of (preferred, open equations, -j), lazily updated (the
+    # count only decreases: an entry whose count is stale is dropped when it comes up)
+    heap = [(-pref[j], -n_open[j], j) for j in vars_]
+    heapq.heapify(heap)
     block = Block()
     cache = {}
 
@@ -183,27 +199,54 @@ def _tear(eqs, vars_, inc, residuals, unknowns, solve, preferred=frozenset()) ->
             cache[(i, j)] = solve(i, j)
         return cache[(i, j)]
 
+    current = [pos[i] for i in eqs if left[i] == 1]   # already in position order
+    upcoming = []
+    cursor = -1
+
+    def removed(j):
+        # j was assigned or torn: equations that reach one unknown are queued
+        for i in var_eqs[j]:
+            left[i] -= 1
+            if left[i] == 1 and is_open[pos[i]]:
+                heapq.heappush(current if pos[i] > cursor else upcoming, pos[i])
+
     while unknown:
-        progress = True
-        while progress:
+        # the assignment passes
+        while current:
             progress = False
-            for i in list(open_eqs):
-                left = [j for j in eq_vars[i] if j in unknown]
-                if len(left) == 1:
-                    sol = solution(i, left[0])
-                    if sol is not None:
-                        block.explicit.append((unknowns[left[0]], i, sol))
-                        unknown.discard(left[0])
-                        open_eqs.remove(i)
-                        progress = True
+            while current:
+                k = heapq.heappop(current)
+                cursor = k
+                i = eqs[k]
+                if not is_open[k] or left[i] != 1:
+                    continue
+                j = next(j for j in eq_vars[i] if j in unknown)
+                sol = solution(i, j)
+                if sol is None:
+                    continue
+                block.explicit.append((unknowns[j], i, sol))
+                unknown.discard(j)
+                is_open[k] = False
+                for jj in eq_vars[i]:
+                    n_open[jj] -= 1
+                    if jj in unknown:
+                        heapq.heappush(heap, (-pref[jj], -n_open[jj], jj))
+                progress = True
+                removed(j)
+            cursor = -1
+            current, upcoming = upcoming, []
+            if not progress:
+                break
         if not unknown:
             break
-        best = max(sorted(unknown), key=lambda j: (unknowns[j].name() in preferred,
-                                                    sum(1 for i in var_eqs[j] if i in open_eqs),
-                                                    -j))
+        while True:
+            _, neg, best = heapq.heappop(heap)
+            if best in unknown and -neg == n_open[best]:
+                break
         block.tear.append(unknowns[best])
         unknown.discard(best)
-    block.residuals = [(i, residuals[i]) for i in open_eqs]
+        removed(best)
+    block.residuals = [(i, residuals[i]) for k, i in enumerate(eqs) if is_open[k]]
     if len(block.residuals) != len(block.tear):
         raise ModelError("internal: tearing produced "
                          f"{len(block.residuals)} residuals for {len(block.tear)} tearing vars")

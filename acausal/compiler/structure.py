@@ -132,7 +132,8 @@ def check_structure(am: AliasModel) -> StructureReport:
                 syms.append(info.sym)
                 owner.append(index[base])
     disc = {v.name for v in am.variables.values() if v.variability == "discrete"}
-    eqs = [e for e in am.equations if not _is_discrete_equation(e, index, syms, disc)]
+    cont_names = {s.name() for s in syms}
+    eqs = [e for e in am.equations if not _is_discrete_equation(e, cont_names, disc)]
     raw = incidence([e.residual for e in eqs], syms)
     inc = [sorted({owner[j] for j in js}) for js in raw]
     n_eq, n_var = len(eqs), len(cont)
@@ -168,10 +169,10 @@ def check_structure(am: AliasModel) -> StructureReport:
     raise StructuralError("\n".join(lines), [eqs[i] for i in over], [cont[j] for j in under])
 
 
-def _is_discrete_equation(eq, index, syms, disc):
-    """An equation with no continuous unknown that contains a discrete variable."""
+def _is_discrete_equation(eq, cont_names, disc):
+    """An equation with no continuous unknown (names in cont_names) that contains a
+    discrete variable."""
     names = {s.name() for s in ca.symvar(eq.residual)}
     if not names & disc:
         return False
-    cont_names = {s.name() for s in syms}
     return not (names & cont_names)
