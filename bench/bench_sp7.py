@@ -72,7 +72,7 @@ def main(argv=None):
             summary = study.run_study(out, jobs=args.jobs)
             wall = time.perf_counter() - t
         simulated = sum(o.grid[-1] - o.grid[0] for o in summary["outcomes"])
-        jobs = args.jobs or len(os.sched_getaffinity(0))
+        jobs = args.jobs or study.available_cores()
         print(f"study: {len(summary['outcomes'])} trajectories, {simulated:.0f} s simulated in "
               f"{wall:.1f} s wall on {jobs} processes: real-time factor {simulated / wall:.2f} "
               f"overall, {simulated / wall / jobs:.2f} per process")

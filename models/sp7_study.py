@@ -41,8 +41,12 @@ def main(argv=None) -> int:
                 f"{', '.join(TEST_TRAJECTORIES[:3])}, ... (see sp7.trajectories)")
     if args.jobs is not None and args.jobs < 1:
         p.error("--jobs must be at least 1")
-    summary = study.run_study(args.output, args.trajectories, args.jobs, args.recorded,
-                              args.stop_time)
+    try:
+        summary = study.run_study(args.output, args.trajectories, args.jobs, args.recorded,
+                                  args.stop_time)
+    except (ValueError, OSError) as err:       # a bad log, an unwritable folder
+        print(f"sp7_study: {err}", file=sys.stderr)
+        return 2
     s, aet, mpet = summary["statistics"], summary["aet"], summary["mpet"]
     print(f"{len(summary['outcomes'])} trajectories: RMSE {s.rmse:.4f} deg, max "
           f"{s.max:.4f} deg; AET {'accepted' if aet.accepted else 'rejected'}, MPET "

@@ -49,9 +49,6 @@ class ReducedModel:
     dummies: list[str] = field(default_factory=list)
     differentiated: list[tuple[str, int]] = field(default_factory=list)
     warnings: list[str] = field(default_factory=list)
-    #: the selection was made at a generic point (singular at the start values): the
-    #: simulator checks it again at the consistent initial values
-    generic_selection: bool = False
 
     def __str__(self):
         lines = [f"index reduction: {len(self.equations)} equations, {len(self.unknowns)} "
@@ -209,7 +206,7 @@ def reduce_index(am: AliasModel, start_values: dict[str, float] | None = None) -
     # Dummy derivatives ---------------------------------------------------------------------
     dummies: set[int] = set()
     warnings = []
-    generic = False
+    generic = False      # (the warning is given once)
     point = _start_point(am, var_syms, start_values or {})
     flatvars = am.variables
     G = [l for l in range(len(residuals)) if order[l] >= 1 and B[l] is None]
@@ -232,16 +229,16 @@ def reduce_index(am: AliasModel, start_values: dict[str, float] | None = None) -
         if chosen is None and not start_values:
             # start values of intermediate variables (positions of frames, rod vectors) are
             # usually not consistent, often zero, where the constraint Jacobian loses rank:
-            # choose at a generic point; the simulator checks the choice again at the
-            # consistent initial values
+            # choose at a generic point (a choice that is structurally sound); where the run
+            # meets a point at which it is singular, the simulator chooses again (dynamic
+            # state selection, for selections small enough to be watched)
             J = _jacobian_at(table, [residuals[l] for l in G], [var_syms[j] for j in Z],
                              _generic_point(am, point))
             chosen = _select_columns(J, pref, len(G))
             if chosen is not None and not generic:
                 generic = True
                 warnings.append("the constraint Jacobian is singular at the start values; "
-                                "states were chosen at a generic point and are checked at "
-                                "the initial values")
+                                "states were chosen at a generic point near them")
         if chosen is None:
             raise ModelError("the constraint equations " + "; ".join(
                 origin[l].text for l in G[:6]) + " are singular at the start values: no set "
@@ -281,8 +278,7 @@ def reduce_index(am: AliasModel, start_values: dict[str, float] | None = None) -
         raise ModelError(f"internal: index-1 system has {len(out_eqs)} equations for "
                          f"{len(unknowns)} unknowns after dummy derivative selection")
     return ReducedModel(am, out_eqs, unknowns, states, state_ders, disc_eqs, disc, chains,
-                        sorted(var_syms[j].name() for j in dummies), differentiated, warnings,
-                        generic)
+                        sorted(var_syms[j].name() for j in dummies), differentiated, warnings)
 
 
 def _order_of(j, var_syms, chains, var_base):

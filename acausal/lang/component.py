@@ -222,8 +222,13 @@ class Component:
             # a modifier of the enclosing component for this sub-component created in
             # build() (e.g. DC_PermanentMagnet(la={"i": {"nominal": 5}})): outer ones win
             outer = self._modifiers.pop(name, None)
-            if isinstance(outer, dict):
-                value._modifiers.update(outer)
+            if outer is not None and not isinstance(outer, dict):
+                raise ModelError(f"{type(self).__name__} '{self.full_name()}': the modifier "
+                                 f"{name}={outer!r} is for the sub-component {name} "
+                                 f"({type(value).__name__}); give a dict of its parameters "
+                                 f"and variables, e.g. {name}={{'x': {{'start': 1}}}}")
+            if outer:
+                value._modifiers.update(_merge_modifiers(value._modifiers, outer))
             value._attach(self, name, self._table)
         elif isinstance(value, (list, tuple)) and value and all(
                 isinstance(v, Component) and not v._attached for v in value):
@@ -370,6 +375,18 @@ class Component:
         yield self
         for c in self._children.values():
             yield from c.walk()
+
+
+def _merge_modifiers(inner: dict, outer: dict) -> dict:
+    """Outer modifiers over inner ones, attribute by attribute (as Modelica merges them):
+    {"x": {"start": 5}} and {"x": {"nominal": 10}} give {"x": {"start": 5, "nominal": 10}}."""
+    merged = dict(inner)
+    for key, value in outer.items():
+        if isinstance(value, dict) and isinstance(merged.get(key), dict):
+            merged[key] = _merge_modifiers(merged[key], value)
+        else:
+            merged[key] = value
+    return merged
 
 
 class Connector(Component):

@@ -249,10 +249,12 @@ class EventHandling:
         names = [self.em.crossing_text[k] for k in switching]
         names += [self.em.d_names[k] for k in self.upd_idx
                   if len({s[k] for s in cycle}) > 1]
+        searched = (f"searched the {2 ** len(switching)} combinations of {len(switching)} "
+                    f"relations" if 0 < len(switching) <= self.MAX_SEARCHED else
+                    f"{len(switching)} relations switch, too many to search")
         raise SimulationError(f"the event iteration at t = {t:.10g} found no consistent "
-                              f"values of the relations and discrete variables (searched "
-                              f"{len(switching)} relations); these keep switching: " +
-                              "; ".join(names[:8]))
+                              f"values of the relations and discrete variables ({searched}); "
+                              f"these keep switching: " + "; ".join(names[:8]))
 
 
     def event_iteration(self, t, x, z, p, d, at_init=False):

@@ -25,13 +25,17 @@ class ResultAssembly:
         None). Only those are computed."""
         if getattr(self, "_filter", None) == variable_filter and hasattr(self, "_plan"):
             return
-        self._filter = variable_filter
+        pattern = None if variable_filter is None else re.compile(variable_filter)
         names = self.em.out_names
-        keep = range(len(names)) if variable_filter is None else \
-            [k for k, n in enumerate(names) if re.search(variable_filter, n)]
+        keep = range(len(names)) if pattern is None else \
+            [k for k, n in enumerate(names) if pattern.search(n)]
+        old = getattr(self, "_plan", None)
         self._out_index = list(keep)
         self.result_names = [names[k] for k in keep]
         self._plan = self._output_plan(self._out_index)
+        self._filter = variable_filter
+        if old is not None:                 # the previous filter's mapped function
+            self._maps.pop(id(old[1]), None)
 
 
     def _output_plan(self, index):

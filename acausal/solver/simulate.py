@@ -153,10 +153,14 @@ class Simulator(EventHandling, TimeTables, ResultAssembly):
         one f.map(MAP_BLOCK) built once per function (building a map costs tens of ms; the
         last block is padded with copies of its last column). Returns a callable of the
         column arrays; one array per output of f (a tuple when f has several)."""
-        key = (f.name(), id(f))
-        if key not in self._maps:
-            self._maps[key] = f.map(self.MAP_BLOCK)
-        fm, B = self._maps[key], self.MAP_BLOCK
+        # keyed by the function object itself (kept alive by the cache, so that its id is
+        # never reused by another function); a result filter's function is replaced when
+        # the filter changes, and its map with it
+        key = id(f)
+        cached = self._maps.get(key)
+        if cached is None or cached[0] is not f:
+            cached = self._maps[key] = (f, f.map(self.MAP_BLOCK))
+        fm, B = cached[1], self.MAP_BLOCK
 
         def call(*args):
             args = [np.asarray(a, dtype=float) for a in args]
@@ -340,6 +344,8 @@ class Simulator(EventHandling, TimeTables, ResultAssembly):
             variable_filter: str | None = None) -> Result:
         """Simulate with parameter values p; the result holds the variables whose name
         matches ``variable_filter`` (re.search; None: all)."""
+        for sim in getattr(self, "_family", {self: self}).values():   # a fresh run
+            sim._same_at, sim._sign_only, sim._reselections = None, False, 0
         self.select_outputs(variable_filter)
         self.check_divisors(p)
         t0, tf = opts.start_time, opts.stop_time

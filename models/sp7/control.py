@@ -61,12 +61,6 @@ class DCPositionAxis(Component):
     torque = Variable(unit="N.m", description="Motor air-gap torque")
     power = Variable(unit="W", description="Electrical input power of the motor")
 
-    def __init__(self, **modifiers):
-        super().__init__(**modifiers)
-        nominal = modifiers.get("IaNominal", 14.4)
-        # the armature current's nominal value: its absolute tolerance (sp7.parameters)
-        self._current_nominal = float(nominal) if isinstance(nominal, (int, float)) else None
-
     def build(self):
         init = "SteadyState" if self.steadyStateInit else "InitialState"
         self.positionController = LimPID(controllerType=self.controllerType, k=self.k,
@@ -80,8 +74,9 @@ class DCPositionAxis(Component):
         self.dcpm = DC_PermanentMagnet(VaNominal=self.VaNominal, IaNominal=self.IaNominal,
                                        wNominal=self.wNominal, Ra=self.Ra, La=self.La,
                                        Jr=self.Jr, useSupport=False,
-                                       **({"la": {"i": {"nominal": self._current_nominal}}}
-                                          if self._current_nominal else {}))
+                                       # the armature current's scale: its absolute
+                                       # tolerance (see sp7.parameters)
+                                       la={"i": {"nominal": self.IaNominal}})
         self.idealGear = IdealGear(ratio=self.ratio)
         self.angleSensor = AngleSensor()
         connect(self.phi_ref, self.positionController.u_s)

@@ -1,8 +1,10 @@
 """SP7 model data in one place: the published values, and the values the publication leaves
 open with the reason for each choice.
 
-Every value here is the default of a parameter of the model (models/sp7.py), so each can be
-changed for a run with ``--param FULL.NAME=VALUE``; the full names are given in brackets.
+Every number here is the default of a Real parameter of the model (models/sp7.py), so each can
+be changed for a run with ``--param FULL.NAME=VALUE``; the full names are given in brackets.
+(Structural choices of components created in build(), such as a controller type, are changed
+in Python: ``DCPositionAxis(controllerType=...)``.)
 Units: SI (kg, m, kg.m2, V, A, Ohm, H, rad/s, s).
 
 Published (../shared/sp7/README.md)

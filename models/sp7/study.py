@@ -26,15 +26,14 @@ deterministic, so the report does not depend on ``jobs``.
 """
 from __future__ import annotations
 
-import csv
 import os
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
 
 import numpy as np
 
-from acausal.analysis import (average_error_test, common_grid, error_statistics,
-                              find_flags, align_to_flags, maximum_error_test,
+from acausal.analysis import (align_to_flags, average_error_test, common_grid,
+                              error_statistics, find_flags, maximum_error_test,
                               plot_error_boxplot, plot_errors, resample)
 
 from . import kinematics as kin
@@ -62,32 +61,50 @@ class TrajectoryOutcome:
 
 
 def read_recorded_log(path) -> tuple[np.ndarray, np.ndarray]:
-    """(time (N,), joints (N, 7)) of a recorded log: CSV or blank-separated, one header line
-    (ignored when it is not numeric), then time and q1..q7 [s, rad] per line."""
-    rows = []
-    with open(path, newline="") as f:
-        sample = f.read(4096)
-        f.seek(0)
-        delimiter = "," if "," in sample else None
-        reader = csv.reader(f) if delimiter else (line.split() for line in f)
-        for k, row in enumerate(reader):
-            if not row or row[0].startswith("#"):
+    """(time (N,), joints (N, 7)) of a recorded log: comma- or blank-separated, lines
+    starting with '#' ignored, an optional header line (the first other line, when it is not
+    numeric), then time and q1..q7 [s, rad] per line."""
+    rows, header_seen = [], False
+    with open(path) as f:
+        for number, line in enumerate(f, 1):
+            text = line.strip()
+            if not text or text.startswith("#"):
                 continue
+            fields = [v for v in (text.split(",") if "," in text else text.split()) if v.strip()]
             try:
-                values = [float(v) for v in row]
+                values = [float(v) for v in fields]
             except ValueError:
-                if rows or k > 0:
-                    raise ValueError(f"{path}:{k + 1}: expected 8 numbers (time and 7 joint "
-                                     f"angles), got {row!r}") from None
+                if rows or header_seen:
+                    raise ValueError(f"{path}:{number}: expected 8 numbers (time and 7 joint "
+                                     f"angles), got {text!r}") from None
+                header_seen = True
                 continue
             if len(values) != 8:
-                raise ValueError(f"{path}:{k + 1}: expected 8 numbers (time and 7 joint "
+                raise ValueError(f"{path}:{number}: expected 8 numbers (time and 7 joint "
                                  f"angles), got {len(values)}")
             rows.append(values)
     data = np.array(rows)
     if len(data) < 2:
         raise ValueError(f"{path}: fewer than two samples")
     return data[:, 0], data[:, 1:]
+
+
+def flag_prominence(table) -> float:
+    """Half the depth of the shallower flag of a joint table (the head flag dips to the
+    lower heave bound, the tail flag rises to the upper one) in the heave signal [rad]: a
+    prominence both flags reach and noise does not."""
+    heave, t = tr.heave_signal(table), np.asarray(table)[:, 0]
+    head = -heave[t <= 2 * tr.FLAG_RAMP].min()
+    tail = heave[t >= t[-1] - 2 * tr.FLAG_RAMP].max()
+    return 0.5 * min(head, tail)
+
+
+def flags_of(t, q, geometry: SP7Geometry, prominence: float):
+    """Head and tail flag of joint samples q (N, 7) at times t (any, increasing): the heave
+    signal (mean of g_i q_i of the legs) resampled to RATE, then acausal.analysis.find_flags."""
+    grid = common_grid(t, rate=RATE)
+    heave = resample(t, (np.asarray(q)[:, :6] * geometry.gain).mean(axis=1), grid)
+    return find_flags(grid, heave, prominence)
 
 
 def _last_per_instant(t):
@@ -147,11 +164,9 @@ def run_trajectory(name: str, out: str, recorded: str | None = None,
         t_ref, q_ref = read_recorded_log(os.path.join(recorded, f"{name}.csv"))
         keep = _last_per_instant(t_ref)
         t_ref, q_ref = t_ref[keep], q_ref[keep]
-        depth = 0.5 * abs(np.ptp(tr.heave_signal(table)))
-        flags_ref = find_flags(t_ref, (q_ref[:, :6] * geometry.gain).mean(axis=1), depth)
-        flags_model = find_flags(t_model, (q_model[:, :6] * geometry.gain).mean(axis=1),
-                                 depth)
-        t_ref = align_to_flags(t_ref, flags_ref, flags_model)
+        depth = flag_prominence(table)
+        t_ref = align_to_flags(t_ref, flags_of(t_ref, q_ref, geometry, depth),
+                               flags_of(t_model, q_model, geometry, depth))
     grid = common_grid(t_model, t_ref, rate=RATE)
     joint_err = np.degrees(np.abs(resample(t_model, q_model, grid) -
                                   resample(t_ref, q_ref, grid)))
@@ -170,6 +185,12 @@ def run_trajectory(name: str, out: str, recorded: str | None = None,
                              result.status, float(getattr(result, "wall_time", np.nan)))
 
 
+def available_cores() -> int:
+    """The cores this process may use (all of the machine's where that is not known)."""
+    affinity = getattr(os, "sched_getaffinity", None)
+    return len(affinity(0)) if affinity else (os.cpu_count() or 1)
+
+
 def _run(args):
     return run_trajectory(*args)
 
@@ -179,10 +200,12 @@ def run_study(out: str, names=None, jobs: int | None = None, recorded: str | Non
     """Run the study (module docstring) into the folder ``out``; returns a summary dict
     (statistics, tests, per-trajectory outcomes) and writes report.md and the plots."""
     names = list(names or tr.TEST_TRAJECTORIES)
-    for name in names:
-        tr.make_test_trajectory(name)            # an unknown name fails before any run
+    for name in names:                           # bad input fails before any run
+        tr.make_test_trajectory(name)
+        if recorded is not None:
+            read_recorded_log(os.path.join(recorded, f"{name}.csv"))
     os.makedirs(out, exist_ok=True)
-    jobs = jobs or len(os.sched_getaffinity(0))
+    jobs = jobs or available_cores()
     args = [(name, out, recorded, stop_time) for name in names]
     if jobs == 1 or len(names) == 1:
         outcomes = [_run(a) for a in args]

@@ -57,3 +57,30 @@ def test_nominal_scales_the_absolute_tolerance():
     assert atol["plain.x"] == pytest.approx(1e-8)
     res = simulate(compiled)
     assert np.max(np.abs(res["plain.x"] - 1e6 * np.exp(-res.time))) < 1.0
+
+
+class HolderWithStart(Component):
+    """Creates its Decay in build() with a start value of its own."""
+
+    def build(self):
+        self.inner = Decay(x={"start": 5.0})
+
+
+def test_outer_modifiers_merge_attribute_by_attribute():
+    class Merged(Model):
+        experiment = Experiment(stop_time=0.1, interval=0.01, solver="idas")
+
+        def build(self):
+            self.holder = HolderWithStart(inner={"x": {"nominal": 10.0}})
+    compiled = compile_model(Merged)
+    x = compiled.flat.variables["holder.inner.x"]
+    assert x.start == 5.0 and x.nominal == 10.0
+
+
+def test_a_plain_value_for_a_sub_component_is_an_error():
+    class Wrong(Model):
+        def build(self):
+            self.holder = Holder(inner=3.0)
+    with pytest.raises(ModelError, match=r"the modifier inner=3.0 is for the sub-component "
+                                         r"inner \(Decay\)"):
+        compile_model(Wrong)

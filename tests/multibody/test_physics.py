@@ -38,9 +38,10 @@ TEARING_ZERO_PIVOT = (
     "trajectory crosses it (reproducer: test_repro_runtime_zero_pivot)")
 BDF_DRIFT = (
     "solver: CVODES (BDF) at rtol 1e-8 lets the energy of the chaotic double pendulum drift "
-    "by 3.2e-6 of the largest kinetic energy in 20 s (6-link chain 3.1e-6); the same ODE with "
-    "scipy DOP853 at rtol 1e-8 drifts 2.1e-7, CVODES at rtol 1e-10 5e-8 "
-    "(test_double_pendulum_energy_is_conserved_at_rtol_1e10)")
+    "by 4.9e-6 of the largest kinetic energy in 20 s (earlier runs 3.2e-6; 6-link chain "
+    "3.1e-6); CVODES' Adams method drifts 1.6e-6, scipy DOP853 2.1e-7 on the same ODE at "
+    "rtol 1e-8; CVODES at rtol 1e-10 5e-8 (test_double_pendulum_energy_is_conserved_at_"
+    "rtol_1e10)")
 
 
 # --- helpers ------------------------------------------------------------------------------------

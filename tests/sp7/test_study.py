@@ -45,8 +45,8 @@ def test_report_against_set_points(against_set_points):
 
 def test_recorded_log_on_another_clock_is_aligned_by_the_flags(against_set_points, tmp_path):
     """A 'recording' that is the simulation itself, logged 0.25 s late on a clock 0.1 %
-    fast: after the flag alignment it matches the model to interpolation accuracy (without
-    the alignment the shift alone would be degrees)."""
+    fast with +-20 us jitter: after the flag alignment it matches the model to interpolation
+    accuracy (without the alignment the shift alone would be degrees)."""
     out, _ = against_set_points
     from acausal.result import Result
     res = Result.read(str(out / "results" / f"{NAME}.csv"))
@@ -54,7 +54,10 @@ def test_recorded_log_on_another_clock_is_aligned_by_the_flags(against_set_point
                         [res["mechanics.platform.j_vertical.phi"]])
     logs = tmp_path / "logs"
     logs.mkdir()
-    t_log = 0.25 + 1.001 * res.time
+    keep = np.append(np.diff(res.time) > 0, True)           # one row per instant
+    q = q[keep]
+    jitter = np.random.default_rng(7).uniform(-2e-5, 2e-5, keep.sum())   # a logger's clock
+    t_log = 0.25 + 1.001 * res.time[keep] + jitter
     np.savetxt(logs / f"{NAME}.csv", np.column_stack([t_log, q]), delimiter=",",
                header="time,q1,q2,q3,q4,q5,q6,q7", comments="")
     summary = study.run_study(str(tmp_path / "rec"), [NAME], jobs=1, recorded=str(logs))
@@ -74,3 +77,39 @@ def test_study_command_rejects_an_unknown_trajectory(tmp_path):
                         str(tmp_path), "--trajectories", "TranslationW"],
                        capture_output=True, text=True, timeout=120)
     assert p.returncode == 2 and "unknown trajectory 'TranslationW'" in p.stderr
+
+
+def test_flags_of_every_test_trajectory_are_the_head_and_tail_flags():
+    """On the set-points of all 41 trajectories the flags are found where they are: the
+    head flag's bottom at 1 s, the tail flag's top at 37 s."""
+    from sp7 import trajectories as tr
+    from sp7.geometry import SP7Geometry
+    geometry = SP7Geometry()
+    for name in tr.TEST_TRAJECTORIES:
+        table = tr.joint_table(tr.make_test_trajectory(name, geometry), geometry)
+        q = table[:, 1:8] * np.append(geometry.gain, 1.0)
+        head, tail = study.flags_of(table[:, 0], q, geometry, study.flag_prominence(table))
+        assert head == pytest.approx(1.0, abs=0.02), name
+        assert tail == pytest.approx(37.0, abs=0.02), name
+
+
+def test_recorded_log_formats(tmp_path):
+    """Comments, a header, blanks or commas (a trailing one too) are read alike."""
+    rows = [[0.0] + [0.1] * 7, [0.5] + [0.2] * 7]
+    blank = tmp_path / "a.txt"
+    blank.write_text("# logger v1, 120 Hz\ntime q1 q2 q3 q4 q5 q6 q7\n" +
+                     "".join(" ".join(map(str, r)) + "\n" for r in rows))
+    comma = tmp_path / "b.csv"
+    comma.write_text("time,q1,q2,q3,q4,q5,q6,q7\n" +
+                     "".join(",".join(map(str, r)) + ",\n" for r in rows))
+    for path in (blank, comma):
+        t, q = study.read_recorded_log(path)
+        assert t.tolist() == [0.0, 0.5] and q.shape == (2, 7) and q[1, 6] == 0.2
+
+
+def test_study_command_reports_a_missing_log_before_running(tmp_path):
+    p = subprocess.run([sys.executable, str(ROOT / "models" / "sp7_study.py"), "--output",
+                        str(tmp_path / "out"), "--trajectories", NAME, "--recorded",
+                        str(tmp_path)], capture_output=True, text=True, timeout=120)
+    assert p.returncode == 2 and "TranslationZ.csv" in p.stderr and "Traceback" not in p.stderr
+    assert not (tmp_path / "out").exists()
