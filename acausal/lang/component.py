@@ -35,8 +35,28 @@ class ParameterError(ModelError):
         shown = "" if value is None else f" = {_fmt_value(value)}"
         super().__init__(
             f"parameter {full}{shown} of {type(component).__name__} '{component.full_name()}' "
-            f"is invalid: {problem}. Change it in the model or with --param {full}=VALUE.")
+            f"is invalid: {problem}. {_change_hint(component, name, full)}")
         self.component, self.parameter, self.problem = component, full, problem
+
+
+def _change_hint(component, name: str, full: str) -> str:
+    """Where to change a parameter: --param for a Real one; for a structural one of a
+    sub-component, the model's own structural parameter that holds the same value (the
+    model passes it down), if any, since only the model's can be set from outside."""
+    structural = getattr(component, "_structural", None) or {}
+    if name not in structural or getattr(component, "_parent", None) is None:
+        return f"Change it in the model or with --param {full}=VALUE."
+    root = component
+    while root._parent is not None:
+        root = root._parent
+    own = structural[name]
+    given = [k for k, v in (getattr(root, "_structural", None) or {}).items()
+             if type(v) is type(own) and v == own]
+    if given:
+        return (f"The model {type(root).__name__} passes its parameter {given[0]} here: change "
+                f"that one, e.g. --param {given[0]}=VALUE.")
+    return ("It is structural (fixed when the model is built): change the value the model "
+            "gives it.")
 
 
 def _fmt_value(v):

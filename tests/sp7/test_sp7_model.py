@@ -186,3 +186,15 @@ def test_main_job_through_the_cli_writes_the_default_outputs(tmp_path):
     assert sum(h.startswith(f"{FRAME}.r_0[") for h in header) == 3
     assert sum(h.startswith("controlUnit.axis[") for h in header) == 28
     assert len(header) == 1 + 7 + 12 + 28
+
+
+def test_a_missing_trajectory_file_names_the_model_parameter(tmp_path):
+    """The table file is the model's trajectoryFile: the error says so (the table's own
+    fileName cannot be set from the command line) and there is no traceback."""
+    proc = subprocess.run([sys.executable, "-m", "acausal.cli", "simulate", str(MODEL_FILE),
+                           "--param", 'trajectoryFile="nope.txt"', "--stop-time", "0.1",
+                           "--output", str(tmp_path / "x.csv")],
+                          capture_output=True, text=True, cwd=tmp_path, timeout=600)
+    assert proc.returncode == 2
+    assert "nope.txt: cannot open table file" in proc.stderr
+    assert "--param trajectoryFile=VALUE" in proc.stderr and "Traceback" not in proc.stderr
