@@ -72,22 +72,119 @@ class ResultAssembly:
                 plan.append(("f", seen[h], sign))
         f = ca.Function("computed_outputs", em.args(),
                         [ca.vertcat(*computed) if computed else ca.SX(0, 1)])
+        # the algebraic variables the columns need, and so the polishing levels to take
+        needed = {k for kind, k, _ in plan if kind == "z"}
+        if computed and self.nz:
+            needed |= {k for k, dep in enumerate(ca.which_depends(
+                ca.vertcat(*computed), ca.vertcat(*em.z), 1, False)) if dep}
+        levels = self.polish_levels or []
+        self._polish_count = 1 + max((i for i, (_, cols, _) in enumerate(levels)
+                                      if needed & set(cols)), default=-1)
         return plan, f
 
 
+    #: up to this many iteration variables in one level the output points are polished with
+    #: batched dense LUs (numpy); otherwise with one sparse LU per point (f_newton)
+    DENSE_POLISH_MAX = 100
+
+    def polishing_levels(self, Jz):
+        """The algebraic equations in levels for the polishing: the block lower triangular
+        form of dg/dz (Dulmage-Mendelsohn, casadi's btf) orders them into blocks, each
+        solvable once the blocks before it are; a level gathers the blocks that depend only
+        on blocks of earlier levels. Per level: (rows, columns, Function of the model
+        arguments giving the level's residuals and their dense Jacobian w.r.t. its own
+        variables). The Jacobian of a level holds only the diagonal blocks of dg/dz (the
+        coupling to earlier levels is taken into account by evaluating the residuals at the
+        polished earlier values), which costs a fraction of the full Jacobian (Fourbar1: 4100
+        instead of 23700 operations a point). None where a level is larger than
+        DENSE_POLISH_MAX."""
+        sp = Jz.sparsity()
+        nb, rowperm, colperm, rowblock, colblock = sp.btf()[:5]
+        owner = np.empty(self.nz, dtype=int)           # block of each variable
+        for b in range(nb):
+            owner[colperm[colblock[b]:colblock[b + 1]]] = b
+        level = np.zeros(nb, dtype=int)
+        pattern = [set() for _ in range(self.nz)]        # variables each equation involves
+        for r, c in zip(*sp.get_triplet()):
+            pattern[r].add(c)
+        for b in range(nb):
+            deps = {owner[c] for r in rowperm[rowblock[b]:rowblock[b + 1]]
+                    for c in pattern[r]} - {b}
+            level[b] = 1 + max((level[d] for d in deps), default=-1)
+        alg, z, a = self.dae["alg"], self.dae["z"], self.em.args()
+        levels = []
+        for lv in range(int(level.max()) + 1 if nb else 0):
+            blocks = [b for b in range(nb) if level[b] == lv]
+            rows = [int(r) for b in blocks for r in rowperm[rowblock[b]:rowblock[b + 1]]]
+            cols = [int(c) for b in blocks for c in colperm[colblock[b]:colblock[b + 1]]]
+            if len(cols) > self.DENSE_POLISH_MAX:
+                return None
+            res = alg[rows]
+            levels.append((rows, cols, ca.Function(f"alg_level{lv}", a, [
+                res, ca.densify(ca.jacobian(res, z[cols]))])))
+        return levels
+
+    def polish_algebraic(self, Xm, Zm, Pm, Dm, T):
+        """The algebraic variables at the output points after one Newton step on the
+        algebraic equations g(x, z) = 0 at each point. IDAS meets them to its own tolerance
+        only (and its values between steps are interpolated); the step, quadratic in that
+        error, makes them hold to rounding. The step is taken level by level
+        (polishing_levels): z_L <- z_L - (dg_L/dz_L)^-1 g_L(z) with the levels before L
+        already polished, for a block of MAP_BLOCK points at once through one mapped call and
+        numpy's batched LU; only the levels up to the last one whose variables the result
+        columns need (a variable filter that asks for positions only skips the accelerations
+        and forces). Without levels (a level too large) one sparse Newton step a point.
+        A point whose Jacobian is singular (or whose step is not finite) keeps its value."""
+        n = len(T)
+        if self.polish_levels is None:
+            Zn = np.array(self.mapped(self.f_newton, n)(Xm, Zm, Pm, Dm, T[None, :]))
+            return np.where(np.isfinite(Zn), Zn, Zm)
+        B = self.MAP_BLOCK
+        Zn = Zm.copy()
+        for rows, cols, f in self.polish_levels[:self._polish_count]:
+            m = len(cols)
+            for a in range(0, n, B):
+                blk = slice(a, min(a + B, n))
+                k = blk.stop - a
+                R, J = self.mapped(f, k)(Xm[:, blk], Zn[:, blk], Pm, Dm[:, blk], T[None, blk])
+                J = J.reshape(m, k, m).transpose(1, 0, 2)       # (point, row, column)
+                R = R.T[:, :, None]
+                try:
+                    step = np.linalg.solve(J, R)[:, :, 0].T
+                except np.linalg.LinAlgError:             # a singular point in the block
+                    step = np.full((m, k), np.nan)
+                    for j in range(k):
+                        try:
+                            step[:, j] = np.linalg.solve(J[j], R[j, :, 0])
+                        except np.linalg.LinAlgError:
+                            pass
+                new = Zn[cols, blk] - step
+                Zn[cols, blk] = np.where(np.isfinite(new), new, Zn[cols, blk])
+        return Zn
+
     def _output_columns(self, Xm, Zm, Pm, Dm, T):
+        """The result columns as an (points x columns) array: every source (states,
+        algebraic, discrete, parameters, computed outputs, constants) stacked once, the
+        columns gathered from it in one indexing operation, then the signs applied."""
         plan, f = self._plan
         n = len(T)
         if f.numel_out():
-            F = np.array(self.mapped(f, n)(Xm, Zm, Pm, Dm, np.asarray(T)[None, :]))
+            F = self.mapped(f, n)(Xm, Zm, Pm, Dm, np.asarray(T)[None, :])
         else:
             F = np.zeros((0, n))
-        sources = {"x": Xm, "z": Zm, "d": Dm, "p": Pm, "f": F}
-        data = np.empty((n, len(plan)))
-        for j, (kind, k, sign) in enumerate(plan):
-            data[:, j] = k if kind == "c" else sign * sources[kind][k]
-        return data
-
+        consts = np.array([[q[1]] for q in plan if q[0] == "c"]).reshape(-1, 1)
+        sources = {"x": Xm, "z": Zm, "d": Dm, "p": Pm, "f": F, "c": consts}
+        offset, at = {}, 0
+        for kind, source in sources.items():
+            offset[kind], at = at, at + len(source)
+        stacked = np.vstack([np.broadcast_to(s, (len(s), n)) for s in sources.values()])
+        const_index = iter(range(len(consts)))
+        index = [offset["c"] + next(const_index) if kind == "c" else offset[kind] + k
+                 for kind, k, _ in plan]
+        data = stacked[index]
+        negative = [j for j, (_, _, sign) in enumerate(plan) if sign < 0]
+        data[negative] *= -1.0
+        return data.T
 
     def _result(self, rows, p, status, message, events):
         T = np.concatenate(rows.t) if rows.t else np.zeros(0)
@@ -100,11 +197,7 @@ class ResultAssembly:
             Dm = np.hstack(rows.d)
             Pm = p[:, None]
             if self.nz:
-                # IDAS meets the algebraic equations to its own tolerance; a Newton step at
-                # each output point (quadratic convergence) makes them hold to machine
-                # precision
-                Zn = np.array(self.mapped(self.f_newton, n)(Xm, Zm, Pm, Dm, np.asarray(T)[None, :]))
-                Zm = np.where(np.isfinite(Zn), Zn, Zm)
+                Zm = self.polish_algebraic(Xm, Zm, Pm, Dm, np.asarray(T, dtype=float))
             data = self._output_columns(Xm, Zm, Pm, Dm, T)
         fv = self.compiled.flat.variables
         names = list(self.result_names)

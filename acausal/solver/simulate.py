@@ -113,6 +113,7 @@ class Simulator(EventHandling, TimeTables, ResultAssembly):
                 self.pre_map.append((k, out_index.get(base)))
         self.i_lambda = em.d_names.index(HOMOTOPY_LAMBDA.name())
         self.i_initial = em.d_names.index(_INITIAL.name())
+        self.polish_levels = []
         if self.nz:
             # the Jacobian of the algebraic equations w.r.t. the iteration variables changes
             # sign where the chosen states stop determining the rest (the selection made at
@@ -127,6 +128,7 @@ class Simulator(EventHandling, TimeTables, ResultAssembly):
             # a numeric sparse LU (a symbolic solve grows with the cube of the loop size)
             f_jac = ca.Function("alg_jac", a, [Jz])
             f_res = ca.Function("alg_res", a, [self.dae["alg"]])
+            self.polish_levels = self.polishing_levels(Jz)
             mx = [ca.MX.sym(f"a{k}", s.sparsity()) for k, s in enumerate(a)]
             self.f_newton = ca.Function("alg_newton", mx, [mx[1] - ca.solve(
                 f_jac(*mx), f_res(*mx), "csparse")])
@@ -151,28 +153,51 @@ class Simulator(EventHandling, TimeTables, ResultAssembly):
     def mapped(self, f, n):
         """f evaluated column by column over n columns: blocks of MAP_BLOCK columns through
         one f.map(MAP_BLOCK) built once per function (building a map costs tens of ms; the
-        last block is padded with copies of its last column). Returns a callable of the
-        column arrays; one array per output of f (a tuple when f has several)."""
+        last block is padded with copies of its last column), called through a casadi
+        FunctionBuffer on numpy memory (half the time of a call with DM conversions). Returns
+        a callable of the column arrays (an argument of one column is the same for every
+        point); one array per output of f (a tuple when f has several), the columns of a
+        matrix output side by side point after point."""
         # keyed by the function object itself (kept alive by the cache, so that its id is
         # never reused by another function); a result filter's function is replaced when
         # the filter changes, and its map with it
         key = id(f)
         cached = self._maps.get(key)
         if cached is None or cached[0] is not f:
-            cached = self._maps[key] = (f, f.map(self.MAP_BLOCK))
-        fm, B = cached[1], self.MAP_BLOCK
+            dense = f
+            if not all(f.sparsity_out(k).is_dense() for k in range(f.n_out())):
+                args = f.mx_in()
+                dense = ca.Function(f.name() + "_dense", args,
+                                    [ca.densify(o) for o in f.call(args)])
+            fm = dense.map(self.MAP_BLOCK)
+            cached = self._maps[key] = (f, fm, *fm.buffer())
+        _, fm, buf, run = cached
+        B = self.MAP_BLOCK
+        blocks = -(-n // B)
 
         def call(*args):
-            args = [np.asarray(a, dtype=float) for a in args]
-            outs = [[] for _ in range(f.n_out())]
-            for a in range(0, n, B):
-                cols = np.minimum(np.arange(a, a + B), n - 1)
-                res = fm(*[x[:, cols] if x.shape[1] == n else x for x in args])
-                res = res if isinstance(res, tuple) else (res,)
-                for k, r in enumerate(res):
-                    outs[k].append(np.array(r)[:, :min(B, n - a)])
-            arrays = tuple(np.hstack(o) if o else np.zeros((f.size1_out(k), 0))
-                           for k, o in enumerate(outs))
+            # column-major memory of a (rows x B) block = a C-ordered (B x rows) array
+            ins = []
+            for k, x in enumerate(args):
+                x = np.asarray(x, dtype=float)
+                if x.shape[1] == n:
+                    xt = np.empty((blocks * B, x.shape[0]))
+                    xt[:n] = x.T
+                    xt[n:] = x[:, -1] if n else 0.0
+                else:
+                    xt = np.repeat(x.T, blocks * B, axis=0)
+                ins.append(xt)
+            outs = [np.empty((blocks * B * f.size2_out(k), f.size1_out(k)))
+                    for k in range(f.n_out())]
+            for b in range(blocks):
+                for k, xt in enumerate(ins):
+                    if xt.shape[1]:
+                        buf.set_arg(k, memoryview(xt[b * B:(b + 1) * B]))
+                for k, o in enumerate(outs):
+                    w = B * f.size2_out(k)
+                    buf.set_res(k, memoryview(o[b * w:(b + 1) * w]))
+                run()
+            arrays = tuple(o[:n * f.size2_out(k)].T for k, o in enumerate(outs))
             return arrays if len(arrays) > 1 else arrays[0]
         return call
 
@@ -221,19 +246,45 @@ class Simulator(EventHandling, TimeTables, ResultAssembly):
             np.zeros((0, len(times)))
         return X, Z
 
+    #: absolute tolerance (times the nominal value where there is one) of the accelerations
+    #: of an index-reduced system: far above their size, so out of IDAS' error test in effect
+    ACCELERATION_ATOL = 1e3
+
     def _absolute_tolerances(self, tol):
         """Per variable (states, then algebraic): tol * |nominal| where the variable has a
-        nominal value (Modelica's convention), else tol * 1e-2; None when no variable has
-        one (then the scalar tol * 1e-2 applies). Used with IDAS."""
+        nominal value (Modelica's convention), else tol * 1e-2; the accelerations
+        (_accelerations) ACCELERATION_ATOL * (|nominal| or 1). None when no variable has a
+        nominal value and there are no accelerations (then the scalar tol * 1e-2 applies).
+        Used with IDAS."""
         if not hasattr(self, "_nominals"):
             variables = self.compiled.alias.variables
             nominal = [self._nominal_value(getattr(variables.get(s.name()), "nominal", None))
                        for s in list(self.em.x) + list(self.em.z)]
             self._nominals = None if all(n is None for n in nominal) else \
                 np.array([abs(n) if n else np.nan for n in nominal])
-        if self._nominals is None:
+            self._acceleration_mask = np.zeros(self.nx + self.nz, dtype=bool)
+            self._acceleration_mask[self.nx + self._accelerations()] = True
+        if self._nominals is None and not self._acceleration_mask.any():
             return None
-        return np.where(np.isnan(self._nominals), tol * 1e-2, tol * self._nominals)
+        nominal = np.full(self.nx + self.nz, np.nan) if self._nominals is None \
+            else self._nominals
+        atol = np.where(np.isnan(nominal), tol * 1e-2, tol * nominal)
+        return np.where(self._acceleration_mask,
+                        self.ACCELERATION_ATOL * np.where(np.isnan(nominal), 1.0, nominal),
+                        atol)
+
+    def _accelerations(self) -> np.ndarray:
+        """Indices (into z) of the algebraic variables that are derivatives of order two or
+        more after index reduction (dummy derivatives der(der(q)) of positions): the
+        accelerations. IDAS' error estimate of them is noisy where they come from a badly
+        conditioned linear system (SP7's light rods: 100 times the steps with them in the
+        test), yet leaving every algebraic variable out (IDAS' suppressalg) costs the states
+        their accuracy (Fourbar1 at rtol 1e-6: j1.w off by 1e-2 against 2e-5 with all in,
+        1e-4 with only the accelerations out). Positions, velocities and forces stay in."""
+        dummies = set(self.compiled.reduced.dummies)
+        return np.array([k for k, s in enumerate(self.em.z)
+                         if s.name() in dummies and s.name().startswith("der(der(")],
+                        dtype=int)
 
     def _nominal_value(self, nominal):
         """A nominal attribute as a number: plain, or a parameter expression evaluated at the
@@ -258,13 +309,6 @@ class Simulator(EventHandling, TimeTables, ResultAssembly):
             o["abstolv"] = list(atol)      # (CasADi's CVODES takes a scalar abstol only)
         if opts.solver == "idas":
             o["calc_ic"] = True   # consistent z and derivatives at every (re)start
-            # after index reduction the algebraic variables include dummy derivatives
-            # (accelerations, constraint forces); in large systems (more iteration variables
-            # than MAX_DET_SIZE, e.g. multibody loops) they dominate the local error estimate
-            # without adding accuracy to the states: the error test then judges the states
-            # only (IDAS' suppressalg; SP7 takes 2.2 times fewer steps)
-            o["suppress_algebraic"] = bool(self.compiled.reduced.dummies) and \
-                self.nz > MAX_DET_SIZE
         return o
 
     def _singular_selection(self, t0, x0, z0, X, Z, p, d, T):
