@@ -32,7 +32,7 @@ from .model_data import ModelData
 
 RUNTIME = Path(__file__).resolve().parent / "runtime"
 RUNTIME_COMMON = ["acm_model.h", "acm_engine.h", "acm_engine.c", "acm_linalg.c",
-                  "acm_integrator.c"]
+                  "acm_integrator.c", "acm_fmi_common.h", "acm_fmi_common.c"]
 GENERATION_TOOL = "acausal 0.1.0 (acausal.fmu)"
 
 

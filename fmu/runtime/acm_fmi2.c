@@ -2,12 +2,12 @@
  *
  * The types and signatures are declared here from the FMI 2.0.4 specification (section 2.1);
  * the standard's header files are not needed.
+ *
+ * The work both FMI versions share (values, events, states, FMU state, ...) is in
+ * acm_fmi_common.c; this file holds the FMI 2 types and functions and what only FMI 2 has.
  */
 #include <stdlib.h>
-#include <string.h>
-#include <stdio.h>
-#include <math.h>
-#include "acm_engine.h"
+#include "acm_fmi_common.h"
 
 #define FMI2_EXPORT __attribute__((visibility("default")))
 
@@ -70,14 +70,6 @@ static void logger2(acm_inst *m, int status, const char *category, const char *m
     cb->logger(m->env, m->name, (fmi2Status)status, category, buf);
 }
 
-static acm_inst *get(fmi2Component c, const char *fn)
-{
-    acm_inst *m = (acm_inst *)c;
-    (void)fn;
-    if (!acm_valid(m) || m->fmi_version != 2) return NULL;
-    return m;
-}
-
 /* set the error state on errors */
 static fmi2Status done(acm_inst *m, int status)
 {
@@ -85,26 +77,8 @@ static fmi2Status done(acm_inst *m, int status)
     return (fmi2Status)status;
 }
 
-#define S_BIT(s) (1u << (s))
-#define ANY_STATE 0xffffu
-#define AFTER_INIT (S_BIT(ACM_S_EVENT) | S_BIT(ACM_S_CONT) | S_BIT(ACM_S_STEP) | \
-                    S_BIT(ACM_S_TERMINATED))
-
-/* check the interface state; logs and returns nonzero when the call is not allowed */
-static int bad_state(acm_inst *m, const char *fn, unsigned allowed)
-{
-    if (allowed & S_BIT(m->state)) return 0;
-    if (m->state == ACM_S_ERROR)
-        acm_log(m, ACM_ERROR, "logStatusError", "%s: the FMU is in the error state after a "
-                "failure; only fmi2Reset, fmi2FreeInstance and getters are allowed", fn);
-    else
-        acm_log(m, ACM_ERROR, "logStatusError", "%s is not allowed in %s", fn,
-                acm_state_name(m->state));
-    return 1;
-}
-
-#define GET(fn) acm_inst *m = get(c, fn); if (!m) return fmi2Error
-#define CHECK(fn, allowed) GET(fn); if (bad_state(m, fn, allowed)) return done(m, ACM_ERROR)
+#define GET(fn) acm_inst *m = acm_fmi_instance(c, 2); if (!m) return fmi2Error
+#define CHECK(fn, allowed) GET(fn); if (acm_fmi_bad_state(m, fn, allowed)) return done(m, ACM_ERROR)
 
 /* --- common functions ------------------------------------------------------------------------ */
 
@@ -120,6 +94,15 @@ FMI2_EXPORT fmi2Status fmi2SetDebugLogging(fmi2Component c, fmi2Boolean loggingO
     return fmi2OK;
 }
 
+/* before an instance exists, errors go straight to the importer's logger */
+static void instantiate_error(const fmi2CallbackFunctions *functions, fmi2String instanceName,
+                              const char *message)
+{
+    if (functions->logger)
+        functions->logger(functions->componentEnvironment, instanceName, fmi2Error,
+                          "logStatusError", message);
+}
+
 FMI2_EXPORT fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuType,
                                           fmi2String fmuGUID, fmi2String fmuResourceLocation,
                                           const fmi2CallbackFunctions *functions,
@@ -127,7 +110,6 @@ FMI2_EXPORT fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuT
 {
     void *(*al)(size_t, size_t) = calloc;
     void (*fr)(void *) = free;
-    fmi2CallbackFunctions *cb;
     acm_inst *m;
     (void)fmuResourceLocation; (void)visible;
     if (!functions) return NULL;
@@ -137,89 +119,52 @@ FMI2_EXPORT fmi2Component fmi2Instantiate(fmi2String instanceName, fmi2Type fmuT
     }
     if (!instanceName) instanceName = "";
     if (fmuType != fmi2ModelExchange && fmuType != fmi2CoSimulation) {
-        if (functions->logger)
-            functions->logger(functions->componentEnvironment, instanceName, fmi2Error,
-                              "logStatusError", "fmi2Instantiate: invalid fmuType");
+        instantiate_error(functions, instanceName, "fmi2Instantiate: invalid fmuType");
         return NULL;
     }
-    if (!fmuGUID || strcmp(fmuGUID, acm_model.token) != 0) {
-        if (functions->logger)
-            functions->logger(functions->componentEnvironment, instanceName, fmi2Error,
-                              "logStatusError", "fmi2Instantiate: the GUID does not match "
-                              "this FMU's modelDescription.xml");
+    if (!acm_fmi_token_matches(fmuGUID)) {
+        instantiate_error(functions, instanceName, "fmi2Instantiate: the GUID does not match "
+                          "this FMU's modelDescription.xml");
         return NULL;
     }
-    cb = (fmi2CallbackFunctions *)al(1, sizeof(fmi2CallbackFunctions));
-    if (!cb) return NULL;
-    *cb = *functions;
-    m = acm_new(instanceName, 2, fmuType == fmi2CoSimulation, logger2,
-                functions->componentEnvironment, cb, al, fr, loggingOn ? 1 : 0);
-    if (!m) {
-        fr(cb);
-        if (functions->logger)
-            functions->logger(functions->componentEnvironment, instanceName, fmi2Error,
-                              "logStatusError", "fmi2Instantiate: out of memory");
-        return NULL;
-    }
+    m = acm_fmi_new(instanceName, 2, fmuType == fmi2CoSimulation, logger2,
+                    functions->componentEnvironment, functions, sizeof *functions, al, fr,
+                    loggingOn ? 1 : 0);
+    if (!m) instantiate_error(functions, instanceName, "fmi2Instantiate: out of memory");
     return m;
 }
 
 FMI2_EXPORT void fmi2FreeInstance(fmi2Component c)
 {
-    acm_inst *m = get(c, "fmi2FreeInstance");
-    void (*fr)(void *);
-    void *cb;
-    if (!m) return;
-    fr = m->free_fn;
-    cb = m->cb;
-    acm_free(m);
-    fr(cb);
+    acm_inst *m = acm_fmi_instance(c, 2);
+    if (m) acm_fmi_free_instance(m);
 }
 
 FMI2_EXPORT fmi2Status fmi2SetupExperiment(fmi2Component c, fmi2Boolean toleranceDefined,
                                            fmi2Real tolerance, fmi2Real startTime,
                                            fmi2Boolean stopTimeDefined, fmi2Real stopTime)
 {
-    CHECK("fmi2SetupExperiment", S_BIT(ACM_S_INSTANTIATED));
-    if (toleranceDefined && !(tolerance > 0 && tolerance < 1)) {
-        acm_log(m, ACM_ERROR, "logStatusError", "fmi2SetupExperiment: tolerance %g must be "
-                "between 0 and 1", tolerance);
-        return done(m, ACM_ERROR);
-    }
-    if (!isfinite(startTime) || (stopTimeDefined && !(stopTime >= startTime))) {
-        acm_log(m, ACM_ERROR, "logStatusError", "fmi2SetupExperiment: invalid start/stop time "
-                "%g/%g", startTime, stopTime);
-        return done(m, ACM_ERROR);
-    }
-    m->tol_defined = toleranceDefined ? 1 : 0;
-    if (toleranceDefined) m->tol = tolerance;
-    m->t = m->t_start = startTime;
-    m->stop_defined = stopTimeDefined ? 1 : 0;
-    m->t_stop = stopTime;
-    return fmi2OK;
+    CHECK("fmi2SetupExperiment", ACM_S_BIT(ACM_S_INSTANTIATED));
+    return done(m, acm_fmi_setup_experiment(m, "fmi2SetupExperiment", toleranceDefined,
+                                            tolerance, startTime, stopTimeDefined, stopTime));
 }
 
 FMI2_EXPORT fmi2Status fmi2EnterInitializationMode(fmi2Component c)
 {
-    CHECK("fmi2EnterInitializationMode", S_BIT(ACM_S_INSTANTIATED));
-    m->state = ACM_S_INIT;
-    m->initialized = 0;
+    CHECK("fmi2EnterInitializationMode", ACM_S_BIT(ACM_S_INSTANTIATED));
+    acm_fmi_enter_initialization(m);
     return fmi2OK;
 }
 
 FMI2_EXPORT fmi2Status fmi2ExitInitializationMode(fmi2Component c)
 {
-    CHECK("fmi2ExitInitializationMode", S_BIT(ACM_S_INIT));
-    if (!m->initialized && acm_initialize(m)) return done(m, ACM_ERROR);
-    m->state = m->is_cs ? ACM_S_STEP : ACM_S_EVENT;
-    if (m->is_cs) acm_integ_reset(m);
-    return fmi2OK;
+    CHECK("fmi2ExitInitializationMode", ACM_S_BIT(ACM_S_INIT));
+    return done(m, acm_fmi_exit_initialization(m));
 }
 
 FMI2_EXPORT fmi2Status fmi2Terminate(fmi2Component c)
 {
-    CHECK("fmi2Terminate", S_BIT(ACM_S_EVENT) | S_BIT(ACM_S_CONT) | S_BIT(ACM_S_STEP) |
-                               S_BIT(ACM_S_INIT));
+    CHECK("fmi2Terminate", ACM_TERMINABLE);
     m->state = ACM_S_TERMINATED;
     return fmi2OK;
 }
@@ -233,62 +178,25 @@ FMI2_EXPORT fmi2Status fmi2Reset(fmi2Component c)
 
 /* --- values --------------------------------------------------------------------------------- */
 
-#define GETTABLE (ANY_STATE & ~S_BIT(ACM_S_INSTANTIATED))
-#define SETTABLE (S_BIT(ACM_S_INSTANTIATED) | S_BIT(ACM_S_INIT) | S_BIT(ACM_S_EVENT) | \
-                  S_BIT(ACM_S_CONT) | S_BIT(ACM_S_STEP))
-
 FMI2_EXPORT fmi2Status fmi2GetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
                                    fmi2Real value[])
 {
-    int st;
     GET("fmi2GetReal");
-    st = acm_get_real(m, vr, nvr, value, ACM_T_REAL);
-    return done(m, st);
-}
-
-static fmi2Status get_typed(acm_inst *m, const fmi2ValueReference vr[], size_t nvr, int *out,
-                            int type)
-{
-    size_t i;
-    if (nvr > 0 && (!vr || !out)) {
-        acm_log(m, ACM_ERROR, "logStatusError", "NULL value reference or value array");
-        return done(m, ACM_ERROR);
-    }
-    for (i = 0; i < nvr; i++) {
-        double v;
-        if (acm_get_real(m, vr + i, 1, &v, type)) return done(m, ACM_ERROR);
-        out[i] = type == ACM_T_BOOL ? (v > 0.5 ? fmi2True : fmi2False) : (int)lround(v);
-    }
-    return fmi2OK;
-}
-
-static fmi2Status set_typed(acm_inst *m, const fmi2ValueReference vr[], size_t nvr,
-                            const int *in, int type)
-{
-    size_t i;
-    if (nvr > 0 && (!vr || !in)) {
-        acm_log(m, ACM_ERROR, "logStatusError", "NULL value reference or value array");
-        return done(m, ACM_ERROR);
-    }
-    for (i = 0; i < nvr; i++) {
-        double v = type == ACM_T_BOOL ? (in[i] ? 1.0 : 0.0) : (double)in[i];
-        if (acm_set_real(m, vr + i, 1, &v, type)) return done(m, ACM_ERROR);
-    }
-    return fmi2OK;
+    return done(m, acm_fmi_get_values(m, vr, nvr, value, ACM_VALUES_FLOAT64));
 }
 
 FMI2_EXPORT fmi2Status fmi2GetInteger(fmi2Component c, const fmi2ValueReference vr[],
                                       size_t nvr, fmi2Integer value[])
 {
     GET("fmi2GetInteger");
-    return get_typed(m, vr, nvr, value, ACM_T_INT);
+    return done(m, acm_fmi_get_values(m, vr, nvr, value, ACM_VALUES_INT));
 }
 
 FMI2_EXPORT fmi2Status fmi2GetBoolean(fmi2Component c, const fmi2ValueReference vr[],
                                       size_t nvr, fmi2Boolean value[])
 {
     GET("fmi2GetBoolean");
-    return get_typed(m, vr, nvr, value, ACM_T_BOOL);
+    return done(m, acm_fmi_get_values(m, vr, nvr, value, ACM_VALUES_INT_BOOL));
 }
 
 FMI2_EXPORT fmi2Status fmi2GetString(fmi2Component c, const fmi2ValueReference vr[],
@@ -301,148 +209,75 @@ FMI2_EXPORT fmi2Status fmi2GetString(fmi2Component c, const fmi2ValueReference v
 FMI2_EXPORT fmi2Status fmi2SetReal(fmi2Component c, const fmi2ValueReference vr[], size_t nvr,
                                    const fmi2Real value[])
 {
-    CHECK("fmi2SetReal", SETTABLE);
-    return done(m, acm_set_real(m, vr, nvr, value, ACM_T_REAL));
+    CHECK("fmi2SetReal", ACM_SETTABLE);
+    return done(m, acm_fmi_set_values(m, vr, nvr, value, ACM_VALUES_FLOAT64));
 }
 
 FMI2_EXPORT fmi2Status fmi2SetInteger(fmi2Component c, const fmi2ValueReference vr[],
                                       size_t nvr, const fmi2Integer value[])
 {
-    CHECK("fmi2SetInteger", SETTABLE);
-    return set_typed(m, vr, nvr, value, ACM_T_INT);
+    CHECK("fmi2SetInteger", ACM_SETTABLE);
+    return done(m, acm_fmi_set_values(m, vr, nvr, value, ACM_VALUES_INT));
 }
 
 FMI2_EXPORT fmi2Status fmi2SetBoolean(fmi2Component c, const fmi2ValueReference vr[],
                                       size_t nvr, const fmi2Boolean value[])
 {
-    CHECK("fmi2SetBoolean", SETTABLE);
-    return set_typed(m, vr, nvr, value, ACM_T_BOOL);
+    CHECK("fmi2SetBoolean", ACM_SETTABLE);
+    return done(m, acm_fmi_set_values(m, vr, nvr, value, ACM_VALUES_INT_BOOL));
 }
 
 FMI2_EXPORT fmi2Status fmi2SetString(fmi2Component c, const fmi2ValueReference vr[],
                                      size_t nvr, const fmi2String value[])
 {
-    size_t i;
-    CHECK("fmi2SetString", SETTABLE);
+    CHECK("fmi2SetString", ACM_SETTABLE);
     (void)value;
-    for (i = 0; i < nvr; i++) {
-        const char *dummy;
-        if (!vr || acm_get_string(m, vr + i, 1, &dummy)) return done(m, ACM_ERROR);
-        acm_log(m, ACM_ERROR, "logStatusError", "%s is a structural parameter: a constant of "
-                "the FMU", m->M->vr_name[vr[i]]);
-        return done(m, ACM_ERROR);
-    }
-    return fmi2OK;
+    return done(m, acm_fmi_set_string(m, vr, nvr));
 }
 
 /* --- FMU state ------------------------------------------------------------------------------- */
 
-typedef struct { unsigned magic; size_t n; double v[1]; } state_blob;
-#define BLOB_MAGIC 0x73746174u
-
 FMI2_EXPORT fmi2Status fmi2GetFMUstate(fmi2Component c, fmi2FMUstate *FMUstate)
 {
-    size_t n;
-    state_blob *b;
-    CHECK("fmi2GetFMUstate", SETTABLE | S_BIT(ACM_S_TERMINATED));
-    if (!FMUstate) {
-        acm_log(m, ACM_ERROR, "logStatusError", "fmi2GetFMUstate: NULL argument");
-        return done(m, ACM_ERROR);
-    }
-    n = acm_state_size(m);
-    b = (state_blob *)(*FMUstate);
-    if (!b || b->magic != BLOB_MAGIC || b->n != n) {
-        b = (state_blob *)m->calloc_fn(1, sizeof(state_blob) + n * sizeof(double));
-        if (!b) return done(m, ACM_ERROR);
-        b->magic = BLOB_MAGIC;
-        b->n = n;
-    }
-    acm_state_save(m, b->v);
-    *FMUstate = b;
-    return fmi2OK;
+    CHECK("fmi2GetFMUstate", ACM_SETTABLE | ACM_S_BIT(ACM_S_TERMINATED));
+    return done(m, acm_fmi_get_fmu_state(m, "fmi2GetFMUstate", FMUstate));
 }
 
 FMI2_EXPORT fmi2Status fmi2SetFMUstate(fmi2Component c, fmi2FMUstate FMUstate)
 {
-    state_blob *b = (state_blob *)FMUstate;
     GET("fmi2SetFMUstate");
-    if (!b || b->magic != BLOB_MAGIC || b->n != acm_state_size(m)) {
-        acm_log(m, ACM_ERROR, "logStatusError", "fmi2SetFMUstate: invalid FMU state");
-        return done(m, ACM_ERROR);
-    }
-    acm_state_restore(m, b->v);
-    return fmi2OK;
+    return done(m, acm_fmi_set_fmu_state(m, "fmi2SetFMUstate", FMUstate));
 }
 
 FMI2_EXPORT fmi2Status fmi2FreeFMUstate(fmi2Component c, fmi2FMUstate *FMUstate)
 {
     GET("fmi2FreeFMUstate");
-    if (!FMUstate) return fmi2OK;
-    if (*FMUstate) {
-        state_blob *b = (state_blob *)(*FMUstate);
-        if (b->magic == BLOB_MAGIC) b->magic = 0;
-        m->free_fn(b);
-    }
-    *FMUstate = NULL;
+    acm_fmi_free_fmu_state(m, FMUstate);
     return fmi2OK;
 }
 
 FMI2_EXPORT fmi2Status fmi2SerializedFMUstateSize(fmi2Component c, fmi2FMUstate FMUstate,
                                                   size_t *size)
 {
-    state_blob *b = (state_blob *)FMUstate;
     GET("fmi2SerializedFMUstateSize");
-    if (!b || b->magic != BLOB_MAGIC || !size) {
-        acm_log(m, ACM_ERROR, "logStatusError", "fmi2SerializedFMUstateSize: invalid argument");
-        return done(m, ACM_ERROR);
-    }
-    *size = sizeof(size_t) + b->n * sizeof(double);
-    return fmi2OK;
+    return done(m, acm_fmi_serialized_fmu_state_size(m, "fmi2SerializedFMUstateSize",
+                                                     FMUstate, size));
 }
 
 FMI2_EXPORT fmi2Status fmi2SerializeFMUstate(fmi2Component c, fmi2FMUstate FMUstate,
                                              fmi2Byte serializedState[], size_t size)
 {
-    state_blob *b = (state_blob *)FMUstate;
     GET("fmi2SerializeFMUstate");
-    if (!b || b->magic != BLOB_MAGIC || !serializedState ||
-        size < sizeof(size_t) + b->n * sizeof(double)) {
-        acm_log(m, ACM_ERROR, "logStatusError", "fmi2SerializeFMUstate: invalid argument");
-        return done(m, ACM_ERROR);
-    }
-    memcpy(serializedState, &b->n, sizeof(size_t));
-    memcpy(serializedState + sizeof(size_t), b->v, b->n * sizeof(double));
-    return fmi2OK;
+    return done(m, acm_fmi_serialize_fmu_state(m, "fmi2SerializeFMUstate", FMUstate,
+                                               serializedState, size));
 }
 
 FMI2_EXPORT fmi2Status fmi2DeSerializeFMUstate(fmi2Component c, const fmi2Byte serializedState[],
                                                size_t size, fmi2FMUstate *FMUstate)
 {
-    size_t n;
-    state_blob *b;
     GET("fmi2DeSerializeFMUstate");
-    if (!serializedState || !FMUstate || size < sizeof(size_t)) {
-        acm_log(m, ACM_ERROR, "logStatusError", "fmi2DeSerializeFMUstate: invalid argument");
-        return done(m, ACM_ERROR);
-    }
-    memcpy(&n, serializedState, sizeof(size_t));
-    if (n != acm_state_size(m) || size < sizeof(size_t) + n * sizeof(double)) {
-        acm_log(m, ACM_ERROR, "logStatusError", "fmi2DeSerializeFMUstate: the data is not a "
-                "state of this FMU");
-        return done(m, ACM_ERROR);
-    }
-    b = (state_blob *)m->calloc_fn(1, sizeof(state_blob) + n * sizeof(double));
-    if (!b) return done(m, ACM_ERROR);
-    b->magic = BLOB_MAGIC;
-    b->n = n;
-    memcpy(b->v, serializedState + sizeof(size_t), n * sizeof(double));
-    if (((double *)b->v)[0] != (double)ACM_MAGIC) {
-        m->free_fn(b);
-        acm_log(m, ACM_ERROR, "logStatusError", "fmi2DeSerializeFMUstate: corrupt data");
-        return done(m, ACM_ERROR);
-    }
-    *FMUstate = b;
-    return fmi2OK;
+    return done(m, acm_fmi_deserialize_fmu_state(m, "fmi2DeSerializeFMUstate",
+                                                 serializedState, size, FMUstate));
 }
 
 /* partial derivatives of state derivatives and outputs with respect to states and
@@ -462,7 +297,7 @@ FMI2_EXPORT fmi2Status fmi2GetDirectionalDerivative(fmi2Component c,
 
 FMI2_EXPORT fmi2Status fmi2EnterEventMode(fmi2Component c)
 {
-    CHECK("fmi2EnterEventMode", S_BIT(ACM_S_EVENT) | S_BIT(ACM_S_CONT));
+    CHECK("fmi2EnterEventMode", ACM_S_BIT(ACM_S_EVENT) | ACM_S_BIT(ACM_S_CONT));
     if (m->is_cs) return done(m, (acm_log(m, ACM_ERROR, "logStatusError",
                                           "fmi2EnterEventMode: not a Model Exchange instance"),
                                   ACM_ERROR));
@@ -472,33 +307,27 @@ FMI2_EXPORT fmi2Status fmi2EnterEventMode(fmi2Component c)
 
 FMI2_EXPORT fmi2Status fmi2NewDiscreteStates(fmi2Component c, fmi2EventInfo *info)
 {
-    int changed = 0, term = 0;
+    int changed, term, te_defined;
     double te;
-    CHECK("fmi2NewDiscreteStates", S_BIT(ACM_S_EVENT));
+    CHECK("fmi2NewDiscreteStates", ACM_S_BIT(ACM_S_EVENT));
     if (!info) {
         acm_log(m, ACM_ERROR, "logStatusError", "fmi2NewDiscreteStates: NULL eventInfo");
         return done(m, ACM_ERROR);
     }
-    if (m->skip_event_iteration && !m->params_dirty && !m->inputs_dirty) {
-        /* the initialisation has just done the event iteration at the start time */
-        m->skip_event_iteration = 0;
-    } else {
-        m->skip_event_iteration = 0;
-        if (acm_event_update(m, &changed, &term)) return done(m, ACM_ERROR);
-    }
-    te = acm_next_time_event(m);
+    if (acm_fmi_update_discrete_states(m, &changed, &term, &te_defined, &te))
+        return done(m, ACM_ERROR);
     info->newDiscreteStatesNeeded = fmi2False;
-    info->terminateSimulation = term || m->terminated ? fmi2True : fmi2False;
+    info->terminateSimulation = term ? fmi2True : fmi2False;
     info->nominalsOfContinuousStatesChanged = fmi2False;
     info->valuesOfContinuousStatesChanged = changed ? fmi2True : fmi2False;
-    info->nextEventTimeDefined = isfinite(te) ? fmi2True : fmi2False;
-    info->nextEventTime = isfinite(te) ? te : 0.0;
+    info->nextEventTimeDefined = te_defined ? fmi2True : fmi2False;
+    info->nextEventTime = te;
     return fmi2OK;
 }
 
 FMI2_EXPORT fmi2Status fmi2EnterContinuousTimeMode(fmi2Component c)
 {
-    CHECK("fmi2EnterContinuousTimeMode", S_BIT(ACM_S_EVENT));
+    CHECK("fmi2EnterContinuousTimeMode", ACM_S_BIT(ACM_S_EVENT));
     m->state = ACM_S_CONT;
     return fmi2OK;
 }
@@ -508,166 +337,103 @@ FMI2_EXPORT fmi2Status fmi2CompletedIntegratorStep(fmi2Component c,
                                                    fmi2Boolean *enterEventMode,
                                                    fmi2Boolean *terminateSimulation)
 {
-    CHECK("fmi2CompletedIntegratorStep", S_BIT(ACM_S_CONT));
+    CHECK("fmi2CompletedIntegratorStep", ACM_S_BIT(ACM_S_CONT));
     (void)noSetFMUStatePriorToCurrentPoint;
-    if (!enterEventMode || !terminateSimulation) {
-        acm_log(m, ACM_ERROR, "logStatusError", "fmi2CompletedIntegratorStep: NULL argument");
-        return done(m, ACM_ERROR);
-    }
+    if (!enterEventMode || !terminateSimulation)
+        return done(m, acm_fmi_null_argument(m, "fmi2CompletedIntegratorStep"));
     *enterEventMode = fmi2False;
     *terminateSimulation = fmi2False;
     if (acm_check_asserts(m)) return done(m, ACM_ERROR);
     return fmi2OK;
 }
 
+/* FMI 2 allows setting the time before the initialisation too (it is then the start time) */
 FMI2_EXPORT fmi2Status fmi2SetTime(fmi2Component c, fmi2Real time)
 {
-    CHECK("fmi2SetTime", S_BIT(ACM_S_EVENT) | S_BIT(ACM_S_CONT) | S_BIT(ACM_S_INSTANTIATED) |
-                             S_BIT(ACM_S_INIT));
-    if (!isfinite(time)) {
-        acm_log(m, ACM_ERROR, "logStatusError", "fmi2SetTime: time %g is not finite", time);
-        return done(m, ACM_ERROR);
-    }
-    if (m->t != time) {
-        m->t = time;
-        acm_invalidate(m);
-        if (m->state == ACM_S_INSTANTIATED || m->state == ACM_S_INIT) {
-            m->t_start = time;
-            m->initialized = 0;
-        }
-    }
-    return fmi2OK;
+    CHECK("fmi2SetTime", ACM_S_BIT(ACM_S_EVENT) | ACM_S_BIT(ACM_S_CONT) |
+                             ACM_S_BIT(ACM_S_INSTANTIATED) | ACM_S_BIT(ACM_S_INIT));
+    return done(m, acm_fmi_set_time(m, "fmi2SetTime", time));
 }
 
 FMI2_EXPORT fmi2Status fmi2SetContinuousStates(fmi2Component c, const fmi2Real x[], size_t nx)
 {
-    size_t i;
-    CHECK("fmi2SetContinuousStates", S_BIT(ACM_S_CONT) | S_BIT(ACM_S_EVENT));
-    if (nx != (size_t)m->M->nx || (nx && !x)) {
-        acm_log(m, ACM_ERROR, "logStatusError", "fmi2SetContinuousStates: %u states given, the "
-                "model has %d", (unsigned)nx, m->M->nx);
-        return done(m, ACM_ERROR);
-    }
-    for (i = 0; i < nx; i++)
-        if (!isfinite(x[i])) {
-            acm_log(m, ACM_ERROR, "logStatusError", "fmi2SetContinuousStates: %s = %g is not "
-                    "finite", m->M->x_name[i], x[i]);
-            return done(m, ACM_ERROR);
-        }
-    memcpy(m->x, x, nx * sizeof(double));
-    acm_invalidate(m);
-    return fmi2OK;
-}
-
-#define EVAL_STATES (S_BIT(ACM_S_INIT) | AFTER_INIT)
-
-static int ensure_init(acm_inst *m)
-{
-    if (m->state == ACM_S_INIT && !m->initialized) return acm_initialize(m);
-    return ACM_OK;
+    CHECK("fmi2SetContinuousStates", ACM_S_BIT(ACM_S_CONT) | ACM_S_BIT(ACM_S_EVENT));
+    return done(m, acm_fmi_set_continuous_states(m, "fmi2SetContinuousStates", x, nx));
 }
 
 FMI2_EXPORT fmi2Status fmi2GetDerivatives(fmi2Component c, fmi2Real derivatives[], size_t nx)
 {
-    CHECK("fmi2GetDerivatives", EVAL_STATES);
-    if (nx != (size_t)m->M->nx || (nx && !derivatives)) {
-        acm_log(m, ACM_ERROR, "logStatusError", "fmi2GetDerivatives: %u values requested, the "
-                "model has %d states", (unsigned)nx, m->M->nx);
-        return done(m, ACM_ERROR);
-    }
-    if (ensure_init(m) || acm_derivatives(m)) return done(m, ACM_ERROR);
-    memcpy(derivatives, m->xdot, nx * sizeof(double));
-    return fmi2OK;
+    CHECK("fmi2GetDerivatives", ACM_EVAL_STATES);
+    return done(m, acm_fmi_get_derivatives(m, "fmi2GetDerivatives", derivatives, nx));
 }
 
 FMI2_EXPORT fmi2Status fmi2GetEventIndicators(fmi2Component c, fmi2Real eventIndicators[],
                                               size_t ni)
 {
-    CHECK("fmi2GetEventIndicators", EVAL_STATES);
-    if (ni != (size_t)m->M->nev || (ni && !eventIndicators)) {
-        acm_log(m, ACM_ERROR, "logStatusError", "fmi2GetEventIndicators: %u values requested, "
-                "the model has %d event indicators", (unsigned)ni, m->M->nev);
-        return done(m, ACM_ERROR);
-    }
-    if (ensure_init(m)) return done(m, ACM_ERROR);
-    return done(m, acm_event_indicators(m, eventIndicators, ni));
+    CHECK("fmi2GetEventIndicators", ACM_EVAL_STATES);
+    return done(m, acm_fmi_get_event_indicators(m, "fmi2GetEventIndicators", eventIndicators,
+                                                ni));
 }
 
 FMI2_EXPORT fmi2Status fmi2GetContinuousStates(fmi2Component c, fmi2Real x[], size_t nx)
 {
-    CHECK("fmi2GetContinuousStates", EVAL_STATES);
-    if (nx != (size_t)m->M->nx || (nx && !x)) {
-        acm_log(m, ACM_ERROR, "logStatusError", "fmi2GetContinuousStates: %u values requested, "
-                "the model has %d states", (unsigned)nx, m->M->nx);
-        return done(m, ACM_ERROR);
-    }
-    if (ensure_init(m)) return done(m, ACM_ERROR);
-    memcpy(x, m->x, nx * sizeof(double));
-    return fmi2OK;
+    CHECK("fmi2GetContinuousStates", ACM_EVAL_STATES);
+    return done(m, acm_fmi_get_continuous_states(m, "fmi2GetContinuousStates", x, nx));
 }
 
 FMI2_EXPORT fmi2Status fmi2GetNominalsOfContinuousStates(fmi2Component c, fmi2Real x_nominal[],
                                                          size_t nx)
 {
-    size_t i;
     GET("fmi2GetNominalsOfContinuousStates");
-    if (nx != (size_t)m->M->nx || (nx && !x_nominal)) {
-        acm_log(m, ACM_ERROR, "logStatusError", "fmi2GetNominalsOfContinuousStates: %u values "
-                "requested, the model has %d states", (unsigned)nx, m->M->nx);
-        return done(m, ACM_ERROR);
-    }
-    for (i = 0; i < nx; i++) x_nominal[i] = m->M->x_nominal[i];
-    return fmi2OK;
+    return done(m, acm_fmi_get_nominals(m, "fmi2GetNominalsOfContinuousStates", x_nominal,
+                                        nx));
 }
 
 /* --- Co-Simulation ------------------------------------------------------------------------------ */
+
+/* the input and output derivatives the FMU does not provide: an error unless nvr is 0 */
+static fmi2Status refuse_derivatives(fmi2Component c, size_t nvr, const char *message)
+{
+    GET(message);
+    if (nvr == 0) return fmi2OK;
+    acm_log(m, ACM_ERROR, "logStatusError", "%s", message);
+    return done(m, ACM_ERROR);
+}
 
 FMI2_EXPORT fmi2Status fmi2SetRealInputDerivatives(fmi2Component c,
         const fmi2ValueReference vr[], size_t nvr, const fmi2Integer order[],
         const fmi2Real value[])
 {
-    GET("fmi2SetRealInputDerivatives");
     (void)vr; (void)order; (void)value;
-    if (nvr == 0) return fmi2OK;
-    acm_log(m, ACM_ERROR, "logStatusError", "fmi2SetRealInputDerivatives: the FMU cannot "
-            "interpolate inputs (canInterpolateInputs=false)");
-    return done(m, ACM_ERROR);
+    return refuse_derivatives(c, nvr, "fmi2SetRealInputDerivatives: the FMU cannot "
+                              "interpolate inputs (canInterpolateInputs=false)");
 }
 
 FMI2_EXPORT fmi2Status fmi2GetRealOutputDerivatives(fmi2Component c,
         const fmi2ValueReference vr[], size_t nvr, const fmi2Integer order[], fmi2Real value[])
 {
-    GET("fmi2GetRealOutputDerivatives");
     (void)vr; (void)order; (void)value;
-    if (nvr == 0) return fmi2OK;
-    acm_log(m, ACM_ERROR, "logStatusError", "fmi2GetRealOutputDerivatives: not provided "
-            "(maxOutputDerivativeOrder=0)");
-    return done(m, ACM_ERROR);
+    return refuse_derivatives(c, nvr, "fmi2GetRealOutputDerivatives: not provided "
+                              "(maxOutputDerivativeOrder=0)");
 }
 
+/* after the model terminated, every step is discarded */
 FMI2_EXPORT fmi2Status fmi2DoStep(fmi2Component c, fmi2Real currentCommunicationPoint,
                                   fmi2Real communicationStepSize,
                                   fmi2Boolean noSetFMUStatePriorToCurrentCommunicationPoint)
 {
-    int term = 0, st;
-    CHECK("fmi2DoStep", S_BIT(ACM_S_STEP));
+    int term, st;
+    CHECK("fmi2DoStep", ACM_S_BIT(ACM_S_STEP));
     (void)noSetFMUStatePriorToCurrentCommunicationPoint;
-    if (!m->is_cs) {
-        acm_log(m, ACM_ERROR, "logStatusError", "fmi2DoStep: not a Co-Simulation instance");
-        return done(m, ACM_ERROR);
-    }
     if (m->terminated) {
         acm_log(m, ACM_DISCARD, "logStatusDiscard", "fmi2DoStep: the model terminated at t = %g",
                 m->last_successful_time);
         return fmi2Discard;
     }
-    st = acm_do_step(m, currentCommunicationPoint, communicationStepSize, &term);
+    st = acm_fmi_do_step(m, "fmi2DoStep", currentCommunicationPoint, communicationStepSize,
+                         &term);
     if (st) return done(m, st);
-    if (term) {
-        m->terminated = 1;
-        return fmi2Discard;
-    }
-    return fmi2OK;
+    return term ? fmi2Discard : fmi2OK;
 }
 
 FMI2_EXPORT fmi2Status fmi2CancelStep(fmi2Component c)
@@ -677,13 +443,19 @@ FMI2_EXPORT fmi2Status fmi2CancelStep(fmi2Component c)
     return done(m, ACM_ERROR);
 }
 
+/* each status getter answers one kind of status: logs and returns nonzero for others */
+static int bad_status_kind(acm_inst *m, const char *fn, const void *value, fmi2StatusKind s,
+                           fmi2StatusKind supported)
+{
+    if (value && s == supported) return 0;
+    acm_log(m, ACM_ERROR, "logStatusError", "%s: unsupported status kind", fn);
+    return 1;
+}
+
 FMI2_EXPORT fmi2Status fmi2GetStatus(fmi2Component c, const fmi2StatusKind s, fmi2Status *value)
 {
     GET("fmi2GetStatus");
-    if (!value || s != fmi2DoStepStatus) {
-        acm_log(m, ACM_ERROR, "logStatusError", "fmi2GetStatus: unsupported status kind");
-        return fmi2Error;
-    }
+    if (bad_status_kind(m, "fmi2GetStatus", value, s, fmi2DoStepStatus)) return fmi2Error;
     *value = m->terminated ? fmi2Discard : fmi2OK;
     return fmi2OK;
 }
@@ -691,10 +463,8 @@ FMI2_EXPORT fmi2Status fmi2GetStatus(fmi2Component c, const fmi2StatusKind s, fm
 FMI2_EXPORT fmi2Status fmi2GetRealStatus(fmi2Component c, const fmi2StatusKind s, fmi2Real *value)
 {
     GET("fmi2GetRealStatus");
-    if (!value || s != fmi2LastSuccessfulTime) {
-        acm_log(m, ACM_ERROR, "logStatusError", "fmi2GetRealStatus: unsupported status kind");
+    if (bad_status_kind(m, "fmi2GetRealStatus", value, s, fmi2LastSuccessfulTime))
         return fmi2Error;
-    }
     *value = m->last_successful_time;
     return fmi2OK;
 }
@@ -712,10 +482,7 @@ FMI2_EXPORT fmi2Status fmi2GetBooleanStatus(fmi2Component c, const fmi2StatusKin
                                             fmi2Boolean *value)
 {
     GET("fmi2GetBooleanStatus");
-    if (!value || s != fmi2Terminated) {
-        acm_log(m, ACM_ERROR, "logStatusError", "fmi2GetBooleanStatus: unsupported status kind");
-        return fmi2Error;
-    }
+    if (bad_status_kind(m, "fmi2GetBooleanStatus", value, s, fmi2Terminated)) return fmi2Error;
     *value = m->terminated ? fmi2True : fmi2False;
     return fmi2OK;
 }
@@ -724,10 +491,8 @@ FMI2_EXPORT fmi2Status fmi2GetStringStatus(fmi2Component c, const fmi2StatusKind
                                            fmi2String *value)
 {
     GET("fmi2GetStringStatus");
-    if (!value || s != fmi2PendingStatus) {
-        acm_log(m, ACM_ERROR, "logStatusError", "fmi2GetStringStatus: unsupported status kind");
+    if (bad_status_kind(m, "fmi2GetStringStatus", value, s, fmi2PendingStatus))
         return fmi2Error;
-    }
     *value = "";
     return fmi2OK;
 }

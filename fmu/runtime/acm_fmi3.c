@@ -2,13 +2,14 @@
  *
  * The types and signatures are declared here from the FMI 3.0 specification (section 2.2);
  * the standard's header files are not needed.
+ *
+ * The work both FMI versions share (values, events, states, FMU state, ...) is in
+ * acm_fmi_common.c; this file holds the FMI 3 types and functions and what only FMI 3 has.
  */
 #include <stdbool.h>
 #include <stdint.h>
 #include <stdlib.h>
-#include <string.h>
-#include <math.h>
-#include "acm_engine.h"
+#include "acm_fmi_common.h"
 
 #define FMI3_EXPORT __attribute__((visibility("default")))
 
@@ -56,12 +57,6 @@ static void logger3(acm_inst *m, int status, const char *category, const char *m
     if (cb && cb->log) cb->log(m->env, (fmi3Status)status, category, message);
 }
 
-static acm_inst *get(fmi3Instance c)
-{
-    acm_inst *m = (acm_inst *)c;
-    if (!acm_valid(m) || m->fmi_version != 3) return NULL;
-    return m;
-}
 
 static fmi3Status done(acm_inst *m, int status)
 {
@@ -69,33 +64,28 @@ static fmi3Status done(acm_inst *m, int status)
     return (fmi3Status)status;
 }
 
-#define S_BIT(s) (1u << (s))
-#define ANY_STATE 0xffffu
-#define AFTER_INIT (S_BIT(ACM_S_EVENT) | S_BIT(ACM_S_CONT) | S_BIT(ACM_S_STEP) | \
-                    S_BIT(ACM_S_TERMINATED))
-#define SETTABLE (S_BIT(ACM_S_INSTANTIATED) | S_BIT(ACM_S_INIT) | S_BIT(ACM_S_EVENT) | \
-                  S_BIT(ACM_S_CONT) | S_BIT(ACM_S_STEP))
-#define EVAL_STATES (S_BIT(ACM_S_INIT) | AFTER_INIT)
-
-static int bad_state(acm_inst *m, const char *fn, unsigned allowed)
-{
-    if (allowed & S_BIT(m->state)) return 0;
-    if (m->state == ACM_S_ERROR)
-        acm_log(m, ACM_ERROR, "logStatusError", "%s: the FMU is in the error state after a "
-                "failure; only fmi3Reset, fmi3FreeInstance and getters are allowed", fn);
-    else
-        acm_log(m, ACM_ERROR, "logStatusError", "%s is not allowed in %s", fn,
-                acm_state_name(m->state));
-    return 1;
-}
-
-#define GET(fn) acm_inst *m = get(instance); if (!m) return fmi3Error
-#define CHECK(fn, allowed) GET(fn); if (bad_state(m, fn, allowed)) return done(m, ACM_ERROR)
+#define GET(fn) acm_inst *m = acm_fmi_instance(instance, 3); if (!m) return fmi3Error
+#define CHECK(fn, allowed) GET(fn); if (acm_fmi_bad_state(m, fn, allowed)) return done(m, ACM_ERROR)
 
 static fmi3Status unsupported(acm_inst *m, const char *fn)
 {
     acm_log(m, ACM_ERROR, "logStatusError", "%s is not supported by this FMU", fn);
     return done(m, ACM_ERROR);
+}
+
+/* the body of a function this FMU does not provide: what says which and why */
+static fmi3Status refuse(fmi3Instance instance, const char *what)
+{
+    GET(what);
+    return unsupported(m, what);
+}
+
+/* the same for a function on nvr variables: none is no error */
+static fmi3Status refuse_values(fmi3Instance instance, size_t nvr, const char *what)
+{
+    GET(what);
+    if (nvr == 0) return fmi3OK;
+    return unsupported(m, what);
 }
 
 /* --- common ---------------------------------------------------------------------------------- */
@@ -115,24 +105,19 @@ static fmi3Instance instantiate(fmi3String instanceName, fmi3String token, int i
                                 fmi3Boolean loggingOn, fmi3InstanceEnvironment env,
                                 fmi3LogMessageCallback logMessage)
 {
-    cb3 *cb;
+    cb3 cb;
     acm_inst *m;
     if (!instanceName) instanceName = "";
-    if (!token || strcmp(token, acm_model.token) != 0) {
+    if (!acm_fmi_token_matches(token)) {
         if (logMessage)
             logMessage(env, fmi3Error, "logStatusError", "fmi3Instantiate: the instantiation "
                        "token does not match this FMU's modelDescription.xml");
         return NULL;
     }
-    cb = (cb3 *)calloc(1, sizeof(cb3));
-    if (!cb) return NULL;
-    cb->log = logMessage;
-    m = acm_new(instanceName, 3, is_cs, logger3, env, cb, calloc, free, loggingOn ? 1 : 0);
-    if (!m) {
-        free(cb);
-        if (logMessage) logMessage(env, fmi3Error, "logStatusError", "out of memory");
-        return NULL;
-    }
+    cb.log = logMessage;
+    m = acm_fmi_new(instanceName, 3, is_cs, logger3, env, &cb, sizeof cb, calloc, free,
+                    loggingOn ? 1 : 0);
+    if (!m && logMessage) logMessage(env, fmi3Error, "logStatusError", "out of memory");
     return m;
 }
 
@@ -187,51 +172,31 @@ FMI3_EXPORT fmi3Instance fmi3InstantiateScheduledExecution(fmi3String instanceNa
 
 FMI3_EXPORT void fmi3FreeInstance(fmi3Instance instance)
 {
-    acm_inst *m = get(instance);
-    void *cb;
-    if (!m) return;
-    cb = m->cb;
-    acm_free(m);
-    free(cb);
+    acm_inst *m = acm_fmi_instance(instance, 3);
+    if (m) acm_fmi_free_instance(m);
 }
 
 FMI3_EXPORT fmi3Status fmi3EnterInitializationMode(fmi3Instance instance,
         fmi3Boolean toleranceDefined, fmi3Float64 tolerance, fmi3Float64 startTime,
         fmi3Boolean stopTimeDefined, fmi3Float64 stopTime)
 {
-    CHECK("fmi3EnterInitializationMode", S_BIT(ACM_S_INSTANTIATED));
-    if (toleranceDefined && !(tolerance > 0 && tolerance < 1)) {
-        acm_log(m, ACM_ERROR, "logStatusError", "fmi3EnterInitializationMode: tolerance %g "
-                "must be between 0 and 1", tolerance);
+    CHECK("fmi3EnterInitializationMode", ACM_S_BIT(ACM_S_INSTANTIATED));
+    if (acm_fmi_setup_experiment(m, "fmi3EnterInitializationMode", toleranceDefined,
+                                 tolerance, startTime, stopTimeDefined, stopTime))
         return done(m, ACM_ERROR);
-    }
-    if (!isfinite(startTime) || (stopTimeDefined && !(stopTime >= startTime))) {
-        acm_log(m, ACM_ERROR, "logStatusError", "fmi3EnterInitializationMode: invalid "
-                "start/stop time %g/%g", startTime, stopTime);
-        return done(m, ACM_ERROR);
-    }
-    m->tol_defined = toleranceDefined ? 1 : 0;
-    if (toleranceDefined) m->tol = tolerance;
-    m->t = m->t_start = startTime;
-    m->stop_defined = stopTimeDefined ? 1 : 0;
-    m->t_stop = stopTime;
-    m->state = ACM_S_INIT;
-    m->initialized = 0;
+    acm_fmi_enter_initialization(m);
     return fmi3OK;
 }
 
 FMI3_EXPORT fmi3Status fmi3ExitInitializationMode(fmi3Instance instance)
 {
-    CHECK("fmi3ExitInitializationMode", S_BIT(ACM_S_INIT));
-    if (!m->initialized && acm_initialize(m)) return done(m, ACM_ERROR);
-    m->state = m->is_cs ? ACM_S_STEP : ACM_S_EVENT;
-    if (m->is_cs) acm_integ_reset(m);
-    return fmi3OK;
+    CHECK("fmi3ExitInitializationMode", ACM_S_BIT(ACM_S_INIT));
+    return done(m, acm_fmi_exit_initialization(m));
 }
 
 FMI3_EXPORT fmi3Status fmi3EnterEventMode(fmi3Instance instance)
 {
-    CHECK("fmi3EnterEventMode", S_BIT(ACM_S_EVENT) | S_BIT(ACM_S_CONT));
+    CHECK("fmi3EnterEventMode", ACM_S_BIT(ACM_S_EVENT) | ACM_S_BIT(ACM_S_CONT));
     if (m->is_cs) return unsupported(m, "fmi3EnterEventMode (Co-Simulation without event mode)");
     m->state = ACM_S_EVENT;
     return fmi3OK;
@@ -239,8 +204,7 @@ FMI3_EXPORT fmi3Status fmi3EnterEventMode(fmi3Instance instance)
 
 FMI3_EXPORT fmi3Status fmi3Terminate(fmi3Instance instance)
 {
-    CHECK("fmi3Terminate", S_BIT(ACM_S_EVENT) | S_BIT(ACM_S_CONT) | S_BIT(ACM_S_STEP) |
-                               S_BIT(ACM_S_INIT));
+    CHECK("fmi3Terminate", ACM_TERMINABLE);
     m->state = ACM_S_TERMINATED;
     return fmi3OK;
 }
@@ -254,6 +218,7 @@ FMI3_EXPORT fmi3Status fmi3Reset(fmi3Instance instance)
 
 /* --- values ------------------------------------------------------------------------------------ */
 
+/* FMI 3 passes the size of the value array: with scalar variables only it is nvr */
 static fmi3Status check_counts(acm_inst *m, const char *fn, size_t nvr, size_t nv,
                                const void *vr, const void *v)
 {
@@ -269,133 +234,78 @@ static fmi3Status check_counts(acm_inst *m, const char *fn, size_t nvr, size_t n
     return fmi3OK;
 }
 
-FMI3_EXPORT fmi3Status fmi3GetFloat64(fmi3Instance instance,
-                                      const fmi3ValueReference valueReferences[],
-                                      size_t nValueReferences, fmi3Float64 values[],
-                                      size_t nValues)
+/* the getters and setters of the types the model has (kind: ACM_VALUES_*, how the array
+ * holds the values); setters only where values may be set */
+static fmi3Status get_values(fmi3Instance instance, const char *fn,
+                             const fmi3ValueReference vr[], size_t nvr, void *values,
+                             size_t nValues, int kind)
 {
-    GET("fmi3GetFloat64");
-    if (check_counts(m, "fmi3GetFloat64", nValueReferences, nValues, valueReferences, values))
-        return fmi3Error;
-    return done(m, acm_get_real(m, valueReferences, nValueReferences, values, ACM_T_REAL));
+    GET(fn);
+    if (check_counts(m, fn, nvr, nValues, vr, values)) return fmi3Error;
+    return done(m, acm_fmi_get_values(m, vr, nvr, values, kind));
 }
 
-FMI3_EXPORT fmi3Status fmi3SetFloat64(fmi3Instance instance,
-                                      const fmi3ValueReference valueReferences[],
-                                      size_t nValueReferences, const fmi3Float64 values[],
-                                      size_t nValues)
+static fmi3Status set_values(fmi3Instance instance, const char *fn,
+                             const fmi3ValueReference vr[], size_t nvr, const void *values,
+                             size_t nValues, int kind)
 {
-    CHECK("fmi3SetFloat64", SETTABLE);
-    if (check_counts(m, "fmi3SetFloat64", nValueReferences, nValues, valueReferences, values))
-        return fmi3Error;
-    return done(m, acm_set_real(m, valueReferences, nValueReferences, values, ACM_T_REAL));
+    CHECK(fn, ACM_SETTABLE);
+    if (check_counts(m, fn, nvr, nValues, vr, values)) return fmi3Error;
+    return done(m, acm_fmi_set_values(m, vr, nvr, values, kind));
 }
 
-FMI3_EXPORT fmi3Status fmi3GetInt32(fmi3Instance instance,
-                                    const fmi3ValueReference valueReferences[],
-                                    size_t nValueReferences, fmi3Int32 values[], size_t nValues)
-{
-    size_t i;
-    GET("fmi3GetInt32");
-    if (check_counts(m, "fmi3GetInt32", nValueReferences, nValues, valueReferences, values))
-        return fmi3Error;
-    for (i = 0; i < nValueReferences; i++) {
-        double v;
-        if (acm_get_real(m, valueReferences + i, 1, &v, ACM_T_INT)) return done(m, ACM_ERROR);
-        values[i] = (fmi3Int32)lround(v);
+/* ACM_VALUES_INT reads and writes int arrays */
+typedef char acm_int32_is_int[sizeof(fmi3Int32) == sizeof(int) ? 1 : -1];
+
+#define VALUE_ACCESSORS(GETTER, SETTER, T, KIND)                                              \
+    FMI3_EXPORT fmi3Status GETTER(fmi3Instance instance, const fmi3ValueReference vr[],      \
+                                  size_t nvr, T values[], size_t nValues)                    \
+    {                                                                                        \
+        return get_values(instance, #GETTER, vr, nvr, values, nValues, KIND);                \
+    }                                                                                        \
+    FMI3_EXPORT fmi3Status SETTER(fmi3Instance instance, const fmi3ValueReference vr[],      \
+                                  size_t nvr, const T values[], size_t nValues)              \
+    {                                                                                        \
+        return set_values(instance, #SETTER, vr, nvr, values, nValues, KIND);                \
     }
-    return fmi3OK;
-}
 
-FMI3_EXPORT fmi3Status fmi3SetInt32(fmi3Instance instance,
-                                    const fmi3ValueReference valueReferences[],
-                                    size_t nValueReferences, const fmi3Int32 values[],
-                                    size_t nValues)
-{
-    size_t i;
-    CHECK("fmi3SetInt32", SETTABLE);
-    if (check_counts(m, "fmi3SetInt32", nValueReferences, nValues, valueReferences, values))
-        return fmi3Error;
-    for (i = 0; i < nValueReferences; i++) {
-        double v = values[i];
-        if (acm_set_real(m, valueReferences + i, 1, &v, ACM_T_INT)) return done(m, ACM_ERROR);
-    }
-    return fmi3OK;
-}
-
-FMI3_EXPORT fmi3Status fmi3GetBoolean(fmi3Instance instance,
-                                      const fmi3ValueReference valueReferences[],
-                                      size_t nValueReferences, fmi3Boolean values[],
-                                      size_t nValues)
-{
-    size_t i;
-    GET("fmi3GetBoolean");
-    if (check_counts(m, "fmi3GetBoolean", nValueReferences, nValues, valueReferences, values))
-        return fmi3Error;
-    for (i = 0; i < nValueReferences; i++) {
-        double v;
-        if (acm_get_real(m, valueReferences + i, 1, &v, ACM_T_BOOL)) return done(m, ACM_ERROR);
-        values[i] = v > 0.5;
-    }
-    return fmi3OK;
-}
-
-FMI3_EXPORT fmi3Status fmi3SetBoolean(fmi3Instance instance,
-                                      const fmi3ValueReference valueReferences[],
-                                      size_t nValueReferences, const fmi3Boolean values[],
-                                      size_t nValues)
-{
-    size_t i;
-    CHECK("fmi3SetBoolean", SETTABLE);
-    if (check_counts(m, "fmi3SetBoolean", nValueReferences, nValues, valueReferences, values))
-        return fmi3Error;
-    for (i = 0; i < nValueReferences; i++) {
-        double v = values[i] ? 1.0 : 0.0;
-        if (acm_set_real(m, valueReferences + i, 1, &v, ACM_T_BOOL)) return done(m, ACM_ERROR);
-    }
-    return fmi3OK;
-}
+VALUE_ACCESSORS(fmi3GetFloat64, fmi3SetFloat64, fmi3Float64, ACM_VALUES_FLOAT64)
+VALUE_ACCESSORS(fmi3GetInt32, fmi3SetInt32, fmi3Int32, ACM_VALUES_INT)
+VALUE_ACCESSORS(fmi3GetBoolean, fmi3SetBoolean, fmi3Boolean, ACM_VALUES_BOOL)
 
 /* types the model never has: any non-empty access is an invalid value reference */
-#define NO_VARIABLES_GET(NAME, T)                                                             \
-    FMI3_EXPORT fmi3Status NAME(fmi3Instance instance, const fmi3ValueReference vr[],        \
-                                size_t nvr, T values[], size_t nValues)                      \
+static fmi3Status no_variables(fmi3Instance instance, const char *fn,
+                               const fmi3ValueReference vr[], size_t nvr)
+{
+    GET(fn);
+    if (nvr == 0) return fmi3OK;
+    acm_log(m, ACM_ERROR, "logStatusError", "%s: the model has no variables of this type "
+            "(value reference %u)", fn, vr ? (unsigned)vr[0] : 0u);
+    return done(m, ACM_ERROR);
+}
+
+#define NO_VARIABLES(GETTER, SETTER, T)                                                       \
+    FMI3_EXPORT fmi3Status GETTER(fmi3Instance instance, const fmi3ValueReference vr[],      \
+                                  size_t nvr, T values[], size_t nValues)                    \
     {                                                                                        \
-        GET(#NAME);                                                                          \
         (void)values; (void)nValues;                                                         \
-        if (nvr == 0) return fmi3OK;                                                         \
-        acm_log(m, ACM_ERROR, "logStatusError", "%s: the model has no variables of this "    \
-                "type (value reference %u)", #NAME, vr ? (unsigned)vr[0] : 0u);              \
-        return done(m, ACM_ERROR);                                                           \
-    }
-#define NO_VARIABLES_SET(NAME, T)                                                             \
-    FMI3_EXPORT fmi3Status NAME(fmi3Instance instance, const fmi3ValueReference vr[],        \
-                                size_t nvr, const T values[], size_t nValues)                \
+        return no_variables(instance, #GETTER, vr, nvr);                                     \
+    }                                                                                        \
+    FMI3_EXPORT fmi3Status SETTER(fmi3Instance instance, const fmi3ValueReference vr[],      \
+                                  size_t nvr, const T values[], size_t nValues)              \
     {                                                                                        \
-        GET(#NAME);                                                                          \
         (void)values; (void)nValues;                                                         \
-        if (nvr == 0) return fmi3OK;                                                         \
-        acm_log(m, ACM_ERROR, "logStatusError", "%s: the model has no variables of this "    \
-                "type (value reference %u)", #NAME, vr ? (unsigned)vr[0] : 0u);              \
-        return done(m, ACM_ERROR);                                                           \
+        return no_variables(instance, #SETTER, vr, nvr);                                     \
     }
 
-NO_VARIABLES_GET(fmi3GetFloat32, fmi3Float32)
-NO_VARIABLES_GET(fmi3GetInt8, fmi3Int8)
-NO_VARIABLES_GET(fmi3GetUInt8, fmi3UInt8)
-NO_VARIABLES_GET(fmi3GetInt16, fmi3Int16)
-NO_VARIABLES_GET(fmi3GetUInt16, fmi3UInt16)
-NO_VARIABLES_GET(fmi3GetUInt32, fmi3UInt32)
-NO_VARIABLES_GET(fmi3GetInt64, fmi3Int64)
-NO_VARIABLES_GET(fmi3GetUInt64, fmi3UInt64)
-NO_VARIABLES_SET(fmi3SetFloat32, fmi3Float32)
-NO_VARIABLES_SET(fmi3SetInt8, fmi3Int8)
-NO_VARIABLES_SET(fmi3SetUInt8, fmi3UInt8)
-NO_VARIABLES_SET(fmi3SetInt16, fmi3Int16)
-NO_VARIABLES_SET(fmi3SetUInt16, fmi3UInt16)
-NO_VARIABLES_SET(fmi3SetUInt32, fmi3UInt32)
-NO_VARIABLES_SET(fmi3SetInt64, fmi3Int64)
-NO_VARIABLES_SET(fmi3SetUInt64, fmi3UInt64)
+NO_VARIABLES(fmi3GetFloat32, fmi3SetFloat32, fmi3Float32)
+NO_VARIABLES(fmi3GetInt8, fmi3SetInt8, fmi3Int8)
+NO_VARIABLES(fmi3GetUInt8, fmi3SetUInt8, fmi3UInt8)
+NO_VARIABLES(fmi3GetInt16, fmi3SetInt16, fmi3Int16)
+NO_VARIABLES(fmi3GetUInt16, fmi3SetUInt16, fmi3UInt16)
+NO_VARIABLES(fmi3GetUInt32, fmi3SetUInt32, fmi3UInt32)
+NO_VARIABLES(fmi3GetInt64, fmi3SetInt64, fmi3Int64)
+NO_VARIABLES(fmi3GetUInt64, fmi3SetUInt64, fmi3UInt64)
 
 FMI3_EXPORT fmi3Status fmi3GetString(fmi3Instance instance, const fmi3ValueReference vr[],
                                      size_t nvr, fmi3String values[], size_t nValues)
@@ -408,61 +318,47 @@ FMI3_EXPORT fmi3Status fmi3GetString(fmi3Instance instance, const fmi3ValueRefer
 FMI3_EXPORT fmi3Status fmi3SetString(fmi3Instance instance, const fmi3ValueReference vr[],
                                      size_t nvr, const fmi3String values[], size_t nValues)
 {
-    const char *dummy;
-    CHECK("fmi3SetString", SETTABLE);
+    CHECK("fmi3SetString", ACM_SETTABLE);
     if (check_counts(m, "fmi3SetString", nvr, nValues, vr, values)) return fmi3Error;
-    if (nvr == 0) return fmi3OK;
-    if (acm_get_string(m, vr, 1, &dummy)) return done(m, ACM_ERROR);
-    acm_log(m, ACM_ERROR, "logStatusError", "%s is a structural parameter: a constant of the "
-            "FMU", m->M->vr_name[vr[0]]);
-    return done(m, ACM_ERROR);
+    return done(m, acm_fmi_set_string(m, vr, nvr));
 }
 
 FMI3_EXPORT fmi3Status fmi3GetBinary(fmi3Instance instance, const fmi3ValueReference vr[],
                                      size_t nvr, size_t valueSizes[], fmi3Binary values[],
                                      size_t nValues)
 {
-    GET("fmi3GetBinary");
     (void)vr; (void)valueSizes; (void)values; (void)nValues;
-    if (nvr == 0) return fmi3OK;
-    return unsupported(m, "fmi3GetBinary (no Binary variables)");
+    return refuse_values(instance, nvr, "fmi3GetBinary (no Binary variables)");
 }
 
 FMI3_EXPORT fmi3Status fmi3SetBinary(fmi3Instance instance, const fmi3ValueReference vr[],
                                      size_t nvr, const size_t valueSizes[],
                                      const fmi3Binary values[], size_t nValues)
 {
-    GET("fmi3SetBinary");
     (void)vr; (void)valueSizes; (void)values; (void)nValues;
-    if (nvr == 0) return fmi3OK;
-    return unsupported(m, "fmi3SetBinary (no Binary variables)");
+    return refuse_values(instance, nvr, "fmi3SetBinary (no Binary variables)");
 }
 
 FMI3_EXPORT fmi3Status fmi3GetClock(fmi3Instance instance, const fmi3ValueReference vr[],
                                     size_t nvr, fmi3Clock values[])
 {
-    GET("fmi3GetClock");
     (void)vr; (void)values;
-    if (nvr == 0) return fmi3OK;
-    return unsupported(m, "fmi3GetClock (no clocks)");
+    return refuse_values(instance, nvr, "fmi3GetClock (no clocks)");
 }
 
 FMI3_EXPORT fmi3Status fmi3SetClock(fmi3Instance instance, const fmi3ValueReference vr[],
                                     size_t nvr, const fmi3Clock values[])
 {
-    GET("fmi3SetClock");
     (void)vr; (void)values;
-    if (nvr == 0) return fmi3OK;
-    return unsupported(m, "fmi3SetClock (no clocks)");
+    return refuse_values(instance, nvr, "fmi3SetClock (no clocks)");
 }
 
 FMI3_EXPORT fmi3Status fmi3GetNumberOfVariableDependencies(fmi3Instance instance,
         fmi3ValueReference valueReference, size_t *nDependencies)
 {
-    GET("fmi3GetNumberOfVariableDependencies");
     (void)valueReference; (void)nDependencies;
-    return unsupported(m, "fmi3GetNumberOfVariableDependencies (the dependencies are in "
-                          "modelDescription.xml)");
+    return refuse(instance, "fmi3GetNumberOfVariableDependencies (the dependencies are in "
+                            "modelDescription.xml)");
 }
 
 FMI3_EXPORT fmi3Status fmi3GetVariableDependencies(fmi3Instance instance,
@@ -470,122 +366,56 @@ FMI3_EXPORT fmi3Status fmi3GetVariableDependencies(fmi3Instance instance,
         fmi3ValueReference independents[], size_t elementIndicesOfIndependents[],
         fmi3DependencyKind dependencyKinds[], size_t nDependencies)
 {
-    GET("fmi3GetVariableDependencies");
     (void)dependent; (void)elementIndicesOfDependent; (void)independents;
     (void)elementIndicesOfIndependents; (void)dependencyKinds; (void)nDependencies;
-    return unsupported(m, "fmi3GetVariableDependencies (the dependencies are in "
-                          "modelDescription.xml)");
+    return refuse(instance, "fmi3GetVariableDependencies (the dependencies are in "
+                            "modelDescription.xml)");
 }
 
 /* --- FMU state ------------------------------------------------------------------------------ */
 
-typedef struct { unsigned magic; size_t n; double v[1]; } state_blob;
-#define BLOB_MAGIC 0x73746174u
-
 FMI3_EXPORT fmi3Status fmi3GetFMUState(fmi3Instance instance, fmi3FMUState *FMUState)
 {
-    size_t n;
-    state_blob *b;
-    CHECK("fmi3GetFMUState", SETTABLE | S_BIT(ACM_S_TERMINATED));
-    if (!FMUState) {
-        acm_log(m, ACM_ERROR, "logStatusError", "fmi3GetFMUState: NULL argument");
-        return done(m, ACM_ERROR);
-    }
-    n = acm_state_size(m);
-    b = (state_blob *)(*FMUState);
-    if (!b || b->magic != BLOB_MAGIC || b->n != n) {
-        b = (state_blob *)calloc(1, sizeof(state_blob) + n * sizeof(double));
-        if (!b) return done(m, ACM_ERROR);
-        b->magic = BLOB_MAGIC;
-        b->n = n;
-    }
-    acm_state_save(m, b->v);
-    *FMUState = b;
-    return fmi3OK;
+    CHECK("fmi3GetFMUState", ACM_SETTABLE | ACM_S_BIT(ACM_S_TERMINATED));
+    return done(m, acm_fmi_get_fmu_state(m, "fmi3GetFMUState", FMUState));
 }
 
 FMI3_EXPORT fmi3Status fmi3SetFMUState(fmi3Instance instance, fmi3FMUState FMUState)
 {
-    state_blob *b = (state_blob *)FMUState;
     GET("fmi3SetFMUState");
-    if (!b || b->magic != BLOB_MAGIC || b->n != acm_state_size(m)) {
-        acm_log(m, ACM_ERROR, "logStatusError", "fmi3SetFMUState: invalid FMU state");
-        return done(m, ACM_ERROR);
-    }
-    acm_state_restore(m, b->v);
-    return fmi3OK;
+    return done(m, acm_fmi_set_fmu_state(m, "fmi3SetFMUState", FMUState));
 }
 
 FMI3_EXPORT fmi3Status fmi3FreeFMUState(fmi3Instance instance, fmi3FMUState *FMUState)
 {
     GET("fmi3FreeFMUState");
-    if (!FMUState) return fmi3OK;
-    if (*FMUState) {
-        state_blob *b = (state_blob *)(*FMUState);
-        if (b->magic == BLOB_MAGIC) b->magic = 0;
-        free(b);
-    }
-    *FMUState = NULL;
+    acm_fmi_free_fmu_state(m, FMUState);
     return fmi3OK;
 }
 
 FMI3_EXPORT fmi3Status fmi3SerializedFMUStateSize(fmi3Instance instance, fmi3FMUState FMUState,
                                                   size_t *size)
 {
-    state_blob *b = (state_blob *)FMUState;
     GET("fmi3SerializedFMUStateSize");
-    if (!b || b->magic != BLOB_MAGIC || !size) {
-        acm_log(m, ACM_ERROR, "logStatusError", "fmi3SerializedFMUStateSize: invalid argument");
-        return done(m, ACM_ERROR);
-    }
-    *size = sizeof(size_t) + b->n * sizeof(double);
-    return fmi3OK;
+    return done(m, acm_fmi_serialized_fmu_state_size(m, "fmi3SerializedFMUStateSize",
+                                                     FMUState, size));
 }
 
 FMI3_EXPORT fmi3Status fmi3SerializeFMUState(fmi3Instance instance, fmi3FMUState FMUState,
                                              fmi3Byte serializedState[], size_t size)
 {
-    state_blob *b = (state_blob *)FMUState;
     GET("fmi3SerializeFMUState");
-    if (!b || b->magic != BLOB_MAGIC || !serializedState ||
-        size < sizeof(size_t) + b->n * sizeof(double)) {
-        acm_log(m, ACM_ERROR, "logStatusError", "fmi3SerializeFMUState: invalid argument");
-        return done(m, ACM_ERROR);
-    }
-    memcpy(serializedState, &b->n, sizeof(size_t));
-    memcpy(serializedState + sizeof(size_t), b->v, b->n * sizeof(double));
-    return fmi3OK;
+    return done(m, acm_fmi_serialize_fmu_state(m, "fmi3SerializeFMUState", FMUState,
+                                               serializedState, size));
 }
 
 FMI3_EXPORT fmi3Status fmi3DeserializeFMUState(fmi3Instance instance,
                                                const fmi3Byte serializedState[], size_t size,
                                                fmi3FMUState *FMUState)
 {
-    size_t n;
-    state_blob *b;
     GET("fmi3DeserializeFMUState");
-    if (!serializedState || !FMUState || size < sizeof(size_t)) {
-        acm_log(m, ACM_ERROR, "logStatusError", "fmi3DeserializeFMUState: invalid argument");
-        return done(m, ACM_ERROR);
-    }
-    memcpy(&n, serializedState, sizeof(size_t));
-    if (n != acm_state_size(m) || size < sizeof(size_t) + n * sizeof(double)) {
-        acm_log(m, ACM_ERROR, "logStatusError", "fmi3DeserializeFMUState: the data is not a "
-                "state of this FMU");
-        return done(m, ACM_ERROR);
-    }
-    b = (state_blob *)calloc(1, sizeof(state_blob) + n * sizeof(double));
-    if (!b) return done(m, ACM_ERROR);
-    b->magic = BLOB_MAGIC;
-    b->n = n;
-    memcpy(b->v, serializedState + sizeof(size_t), n * sizeof(double));
-    if (b->v[0] != (double)ACM_MAGIC) {
-        free(b);
-        acm_log(m, ACM_ERROR, "logStatusError", "fmi3DeserializeFMUState: corrupt data");
-        return done(m, ACM_ERROR);
-    }
-    *FMUState = b;
-    return fmi3OK;
+    return done(m, acm_fmi_deserialize_fmu_state(m, "fmi3DeserializeFMUState",
+                                                 serializedState, size, FMUState));
 }
 
 /* partial derivatives of state derivatives and outputs with respect to states and
@@ -612,97 +442,87 @@ FMI3_EXPORT fmi3Status fmi3GetAdjointDerivative(fmi3Instance instance,
         const fmi3ValueReference knowns[], size_t nKnowns, const fmi3Float64 seed[],
         size_t nSeed, fmi3Float64 sensitivity[], size_t nSensitivity)
 {
-    GET("fmi3GetAdjointDerivative");
     (void)unknowns; (void)nUnknowns; (void)knowns; (void)nKnowns; (void)seed; (void)nSeed;
     (void)sensitivity; (void)nSensitivity;
-    return unsupported(m, "fmi3GetAdjointDerivative (providesAdjointDerivatives=false)");
+    return refuse(instance, "fmi3GetAdjointDerivative (providesAdjointDerivatives=false)");
 }
 
 FMI3_EXPORT fmi3Status fmi3EnterConfigurationMode(fmi3Instance instance)
 {
-    GET("fmi3EnterConfigurationMode");
-    return unsupported(m, "fmi3EnterConfigurationMode (no structural parameters)");
+    return refuse(instance, "fmi3EnterConfigurationMode (no structural parameters)");
 }
 
 FMI3_EXPORT fmi3Status fmi3ExitConfigurationMode(fmi3Instance instance)
 {
-    GET("fmi3ExitConfigurationMode");
-    return unsupported(m, "fmi3ExitConfigurationMode (no structural parameters)");
+    return refuse(instance, "fmi3ExitConfigurationMode (no structural parameters)");
 }
+
+/* clocks: the model has none */
 
 FMI3_EXPORT fmi3Status fmi3GetIntervalDecimal(fmi3Instance instance,
         const fmi3ValueReference vr[], size_t nvr, fmi3Float64 intervals[],
         fmi3IntervalQualifier qualifiers[])
 {
-    GET("fmi3GetIntervalDecimal");
     (void)vr; (void)nvr; (void)intervals; (void)qualifiers;
-    return unsupported(m, "fmi3GetIntervalDecimal (no clocks)");
+    return refuse(instance, "fmi3GetIntervalDecimal (no clocks)");
 }
 
 FMI3_EXPORT fmi3Status fmi3GetIntervalFraction(fmi3Instance instance,
         const fmi3ValueReference vr[], size_t nvr, fmi3UInt64 counters[],
         fmi3UInt64 resolutions[], fmi3IntervalQualifier qualifiers[])
 {
-    GET("fmi3GetIntervalFraction");
     (void)vr; (void)nvr; (void)counters; (void)resolutions; (void)qualifiers;
-    return unsupported(m, "fmi3GetIntervalFraction (no clocks)");
+    return refuse(instance, "fmi3GetIntervalFraction (no clocks)");
 }
 
 FMI3_EXPORT fmi3Status fmi3GetShiftDecimal(fmi3Instance instance, const fmi3ValueReference vr[],
                                            size_t nvr, fmi3Float64 shifts[])
 {
-    GET("fmi3GetShiftDecimal");
     (void)vr; (void)nvr; (void)shifts;
-    return unsupported(m, "fmi3GetShiftDecimal (no clocks)");
+    return refuse(instance, "fmi3GetShiftDecimal (no clocks)");
 }
 
 FMI3_EXPORT fmi3Status fmi3GetShiftFraction(fmi3Instance instance,
         const fmi3ValueReference vr[], size_t nvr, fmi3UInt64 counters[],
         fmi3UInt64 resolutions[])
 {
-    GET("fmi3GetShiftFraction");
     (void)vr; (void)nvr; (void)counters; (void)resolutions;
-    return unsupported(m, "fmi3GetShiftFraction (no clocks)");
+    return refuse(instance, "fmi3GetShiftFraction (no clocks)");
 }
 
 FMI3_EXPORT fmi3Status fmi3SetIntervalDecimal(fmi3Instance instance,
         const fmi3ValueReference vr[], size_t nvr, const fmi3Float64 intervals[])
 {
-    GET("fmi3SetIntervalDecimal");
     (void)vr; (void)nvr; (void)intervals;
-    return unsupported(m, "fmi3SetIntervalDecimal (no clocks)");
+    return refuse(instance, "fmi3SetIntervalDecimal (no clocks)");
 }
 
 FMI3_EXPORT fmi3Status fmi3SetIntervalFraction(fmi3Instance instance,
         const fmi3ValueReference vr[], size_t nvr, const fmi3UInt64 counters[],
         const fmi3UInt64 resolutions[])
 {
-    GET("fmi3SetIntervalFraction");
     (void)vr; (void)nvr; (void)counters; (void)resolutions;
-    return unsupported(m, "fmi3SetIntervalFraction (no clocks)");
+    return refuse(instance, "fmi3SetIntervalFraction (no clocks)");
 }
 
 FMI3_EXPORT fmi3Status fmi3SetShiftDecimal(fmi3Instance instance, const fmi3ValueReference vr[],
                                            size_t nvr, const fmi3Float64 shifts[])
 {
-    GET("fmi3SetShiftDecimal");
     (void)vr; (void)nvr; (void)shifts;
-    return unsupported(m, "fmi3SetShiftDecimal (no clocks)");
+    return refuse(instance, "fmi3SetShiftDecimal (no clocks)");
 }
 
 FMI3_EXPORT fmi3Status fmi3SetShiftFraction(fmi3Instance instance,
         const fmi3ValueReference vr[], size_t nvr, const fmi3UInt64 counters[],
         const fmi3UInt64 resolutions[])
 {
-    GET("fmi3SetShiftFraction");
     (void)vr; (void)nvr; (void)counters; (void)resolutions;
-    return unsupported(m, "fmi3SetShiftFraction (no clocks)");
+    return refuse(instance, "fmi3SetShiftFraction (no clocks)");
 }
 
 FMI3_EXPORT fmi3Status fmi3EvaluateDiscreteStates(fmi3Instance instance)
 {
-    GET("fmi3EvaluateDiscreteStates");
-    return unsupported(m, "fmi3EvaluateDiscreteStates (providesEvaluateDiscreteStates=false)");
+    return refuse(instance, "fmi3EvaluateDiscreteStates (providesEvaluateDiscreteStates=false)");
 }
 
 FMI3_EXPORT fmi3Status fmi3UpdateDiscreteStates(fmi3Instance instance,
@@ -711,27 +531,18 @@ FMI3_EXPORT fmi3Status fmi3UpdateDiscreteStates(fmi3Instance instance,
         fmi3Boolean *valuesOfContinuousStatesChanged, fmi3Boolean *nextEventTimeDefined,
         fmi3Float64 *nextEventTime)
 {
-    int changed = 0, term = 0;
-    double te;
-    CHECK("fmi3UpdateDiscreteStates", S_BIT(ACM_S_EVENT));
+    int changed, term, te_defined;
+    CHECK("fmi3UpdateDiscreteStates", ACM_S_BIT(ACM_S_EVENT));
     if (!discreteStatesNeedUpdate || !terminateSimulation || !nominalsOfContinuousStatesChanged
-        || !valuesOfContinuousStatesChanged || !nextEventTimeDefined || !nextEventTime) {
-        acm_log(m, ACM_ERROR, "logStatusError", "fmi3UpdateDiscreteStates: NULL argument");
+        || !valuesOfContinuousStatesChanged || !nextEventTimeDefined || !nextEventTime)
+        return done(m, acm_fmi_null_argument(m, "fmi3UpdateDiscreteStates"));
+    if (acm_fmi_update_discrete_states(m, &changed, &term, &te_defined, nextEventTime))
         return done(m, ACM_ERROR);
-    }
-    if (m->skip_event_iteration && !m->params_dirty && !m->inputs_dirty) {
-        m->skip_event_iteration = 0;
-    } else {
-        m->skip_event_iteration = 0;
-        if (acm_event_update(m, &changed, &term)) return done(m, ACM_ERROR);
-    }
-    te = acm_next_time_event(m);
     *discreteStatesNeedUpdate = false;
-    *terminateSimulation = term || m->terminated;
+    *terminateSimulation = term != 0;
     *nominalsOfContinuousStatesChanged = false;
     *valuesOfContinuousStatesChanged = changed != 0;
-    *nextEventTimeDefined = isfinite(te) != 0;
-    *nextEventTime = isfinite(te) ? te : 0.0;
+    *nextEventTimeDefined = te_defined != 0;
     return fmi3OK;
 }
 
@@ -739,7 +550,7 @@ FMI3_EXPORT fmi3Status fmi3UpdateDiscreteStates(fmi3Instance instance,
 
 FMI3_EXPORT fmi3Status fmi3EnterContinuousTimeMode(fmi3Instance instance)
 {
-    CHECK("fmi3EnterContinuousTimeMode", S_BIT(ACM_S_EVENT));
+    CHECK("fmi3EnterContinuousTimeMode", ACM_S_BIT(ACM_S_EVENT));
     m->state = ACM_S_CONT;
     return fmi3OK;
 }
@@ -748,12 +559,10 @@ FMI3_EXPORT fmi3Status fmi3CompletedIntegratorStep(fmi3Instance instance,
         fmi3Boolean noSetFMUStatePriorToCurrentPoint, fmi3Boolean *enterEventMode,
         fmi3Boolean *terminateSimulation)
 {
-    CHECK("fmi3CompletedIntegratorStep", S_BIT(ACM_S_CONT));
+    CHECK("fmi3CompletedIntegratorStep", ACM_S_BIT(ACM_S_CONT));
     (void)noSetFMUStatePriorToCurrentPoint;
-    if (!enterEventMode || !terminateSimulation) {
-        acm_log(m, ACM_ERROR, "logStatusError", "fmi3CompletedIntegratorStep: NULL argument");
-        return done(m, ACM_ERROR);
-    }
+    if (!enterEventMode || !terminateSimulation)
+        return done(m, acm_fmi_null_argument(m, "fmi3CompletedIntegratorStep"));
     *enterEventMode = false;
     *terminateSimulation = false;
     if (acm_check_asserts(m)) return done(m, ACM_ERROR);
@@ -762,103 +571,53 @@ FMI3_EXPORT fmi3Status fmi3CompletedIntegratorStep(fmi3Instance instance,
 
 FMI3_EXPORT fmi3Status fmi3SetTime(fmi3Instance instance, fmi3Float64 time)
 {
-    CHECK("fmi3SetTime", S_BIT(ACM_S_EVENT) | S_BIT(ACM_S_CONT));
-    if (!isfinite(time)) {
-        acm_log(m, ACM_ERROR, "logStatusError", "fmi3SetTime: time %g is not finite", time);
-        return done(m, ACM_ERROR);
-    }
-    if (m->t != time) {
-        m->t = time;
-        acm_invalidate(m);
-    }
-    return fmi3OK;
+    CHECK("fmi3SetTime", ACM_S_BIT(ACM_S_EVENT) | ACM_S_BIT(ACM_S_CONT));
+    return done(m, acm_fmi_set_time(m, "fmi3SetTime", time));
 }
 
 FMI3_EXPORT fmi3Status fmi3SetContinuousStates(fmi3Instance instance,
                                                const fmi3Float64 continuousStates[],
                                                size_t nContinuousStates)
 {
-    size_t i;
-    CHECK("fmi3SetContinuousStates", S_BIT(ACM_S_CONT) | S_BIT(ACM_S_EVENT));
-    if (nContinuousStates != (size_t)m->M->nx || (nContinuousStates && !continuousStates)) {
-        acm_log(m, ACM_ERROR, "logStatusError", "fmi3SetContinuousStates: %u states given, the "
-                "model has %d", (unsigned)nContinuousStates, m->M->nx);
-        return done(m, ACM_ERROR);
-    }
-    for (i = 0; i < nContinuousStates; i++)
-        if (!isfinite(continuousStates[i])) {
-            acm_log(m, ACM_ERROR, "logStatusError", "fmi3SetContinuousStates: %s = %g is not "
-                    "finite", m->M->x_name[i], continuousStates[i]);
-            return done(m, ACM_ERROR);
-        }
-    memcpy(m->x, continuousStates, nContinuousStates * sizeof(double));
-    acm_invalidate(m);
-    return fmi3OK;
-}
-
-static int ensure_init(acm_inst *m)
-{
-    if (m->state == ACM_S_INIT && !m->initialized) return acm_initialize(m);
-    return ACM_OK;
+    CHECK("fmi3SetContinuousStates", ACM_S_BIT(ACM_S_CONT) | ACM_S_BIT(ACM_S_EVENT));
+    return done(m, acm_fmi_set_continuous_states(m, "fmi3SetContinuousStates",
+                                                 continuousStates, nContinuousStates));
 }
 
 FMI3_EXPORT fmi3Status fmi3GetContinuousStateDerivatives(fmi3Instance instance,
                                                          fmi3Float64 derivatives[],
                                                          size_t nContinuousStates)
 {
-    CHECK("fmi3GetContinuousStateDerivatives", EVAL_STATES);
-    if (nContinuousStates != (size_t)m->M->nx || (nContinuousStates && !derivatives)) {
-        acm_log(m, ACM_ERROR, "logStatusError", "fmi3GetContinuousStateDerivatives: %u values "
-                "requested, the model has %d states", (unsigned)nContinuousStates, m->M->nx);
-        return done(m, ACM_ERROR);
-    }
-    if (ensure_init(m) || acm_derivatives(m)) return done(m, ACM_ERROR);
-    memcpy(derivatives, m->xdot, nContinuousStates * sizeof(double));
-    return fmi3OK;
+    CHECK("fmi3GetContinuousStateDerivatives", ACM_EVAL_STATES);
+    return done(m, acm_fmi_get_derivatives(m, "fmi3GetContinuousStateDerivatives",
+                                           derivatives, nContinuousStates));
 }
 
 FMI3_EXPORT fmi3Status fmi3GetEventIndicators(fmi3Instance instance,
                                               fmi3Float64 eventIndicators[],
                                               size_t nEventIndicators)
 {
-    CHECK("fmi3GetEventIndicators", EVAL_STATES);
-    if (nEventIndicators != (size_t)m->M->nev || (nEventIndicators && !eventIndicators)) {
-        acm_log(m, ACM_ERROR, "logStatusError", "fmi3GetEventIndicators: %u values requested, "
-                "the model has %d event indicators", (unsigned)nEventIndicators, m->M->nev);
-        return done(m, ACM_ERROR);
-    }
-    if (ensure_init(m)) return done(m, ACM_ERROR);
-    return done(m, acm_event_indicators(m, eventIndicators, nEventIndicators));
+    CHECK("fmi3GetEventIndicators", ACM_EVAL_STATES);
+    return done(m, acm_fmi_get_event_indicators(m, "fmi3GetEventIndicators", eventIndicators,
+                                                nEventIndicators));
 }
 
 FMI3_EXPORT fmi3Status fmi3GetContinuousStates(fmi3Instance instance,
                                                fmi3Float64 continuousStates[],
                                                size_t nContinuousStates)
 {
-    CHECK("fmi3GetContinuousStates", EVAL_STATES);
-    if (nContinuousStates != (size_t)m->M->nx || (nContinuousStates && !continuousStates)) {
-        acm_log(m, ACM_ERROR, "logStatusError", "fmi3GetContinuousStates: %u values requested, "
-                "the model has %d states", (unsigned)nContinuousStates, m->M->nx);
-        return done(m, ACM_ERROR);
-    }
-    if (ensure_init(m)) return done(m, ACM_ERROR);
-    memcpy(continuousStates, m->x, nContinuousStates * sizeof(double));
-    return fmi3OK;
+    CHECK("fmi3GetContinuousStates", ACM_EVAL_STATES);
+    return done(m, acm_fmi_get_continuous_states(m, "fmi3GetContinuousStates",
+                                                 continuousStates, nContinuousStates));
 }
 
 FMI3_EXPORT fmi3Status fmi3GetNominalsOfContinuousStates(fmi3Instance instance,
                                                          fmi3Float64 nominals[],
                                                          size_t nContinuousStates)
 {
-    size_t i;
     GET("fmi3GetNominalsOfContinuousStates");
-    if (nContinuousStates != (size_t)m->M->nx || (nContinuousStates && !nominals)) {
-        acm_log(m, ACM_ERROR, "logStatusError", "fmi3GetNominalsOfContinuousStates: %u values "
-                "requested, the model has %d states", (unsigned)nContinuousStates, m->M->nx);
-        return done(m, ACM_ERROR);
-    }
-    for (i = 0; i < nContinuousStates; i++) nominals[i] = m->M->x_nominal[i];
-    return fmi3OK;
+    return done(m, acm_fmi_get_nominals(m, "fmi3GetNominalsOfContinuousStates", nominals,
+                                        nContinuousStates));
 }
 
 FMI3_EXPORT fmi3Status fmi3GetNumberOfEventIndicators(fmi3Instance instance,
@@ -883,18 +642,16 @@ FMI3_EXPORT fmi3Status fmi3GetNumberOfContinuousStates(fmi3Instance instance,
 
 FMI3_EXPORT fmi3Status fmi3EnterStepMode(fmi3Instance instance)
 {
-    GET("fmi3EnterStepMode");
-    return unsupported(m, "fmi3EnterStepMode (no event mode in Co-Simulation)");
+    return refuse(instance, "fmi3EnterStepMode (no event mode in Co-Simulation)");
 }
 
 FMI3_EXPORT fmi3Status fmi3GetOutputDerivatives(fmi3Instance instance,
         const fmi3ValueReference vr[], size_t nvr, const fmi3Int32 orders[],
         fmi3Float64 values[], size_t nValues)
 {
-    GET("fmi3GetOutputDerivatives");
     (void)vr; (void)orders; (void)values; (void)nValues;
-    if (nvr == 0) return fmi3OK;
-    return unsupported(m, "fmi3GetOutputDerivatives (maxOutputDerivativeOrder=0)");
+    return refuse_values(instance, nvr,
+                         "fmi3GetOutputDerivatives (maxOutputDerivativeOrder=0)");
 }
 
 FMI3_EXPORT fmi3Status fmi3DoStep(fmi3Instance instance, fmi3Float64 currentCommunicationPoint,
@@ -903,25 +660,19 @@ FMI3_EXPORT fmi3Status fmi3DoStep(fmi3Instance instance, fmi3Float64 currentComm
         fmi3Boolean *eventHandlingNeeded, fmi3Boolean *terminateSimulation,
         fmi3Boolean *earlyReturn, fmi3Float64 *lastSuccessfulTime)
 {
-    int term = 0, st;
-    CHECK("fmi3DoStep", S_BIT(ACM_S_STEP));
+    int term, st;
+    CHECK("fmi3DoStep", ACM_S_BIT(ACM_S_STEP));
     (void)noSetFMUStatePriorToCurrentCommunicationPoint;
-    if (!eventHandlingNeeded || !terminateSimulation || !earlyReturn || !lastSuccessfulTime) {
-        acm_log(m, ACM_ERROR, "logStatusError", "fmi3DoStep: NULL argument");
-        return done(m, ACM_ERROR);
-    }
+    if (!eventHandlingNeeded || !terminateSimulation || !earlyReturn || !lastSuccessfulTime)
+        return done(m, acm_fmi_null_argument(m, "fmi3DoStep"));
     *eventHandlingNeeded = false;
     *earlyReturn = false;
     *terminateSimulation = false;
-    if (!m->is_cs) {
-        acm_log(m, ACM_ERROR, "logStatusError", "fmi3DoStep: not a Co-Simulation instance");
-        return done(m, ACM_ERROR);
-    }
-    st = acm_do_step(m, currentCommunicationPoint, communicationStepSize, &term);
+    st = acm_fmi_do_step(m, "fmi3DoStep", currentCommunicationPoint, communicationStepSize,
+                         &term);
     *lastSuccessfulTime = m->last_successful_time;
     if (st) return done(m, st);
     if (term) {
-        m->terminated = 1;
         *terminateSimulation = true;
         /* the importer may take lastSuccessfulTime as the end of the step */
         if (m->early_return_allowed && m->last_successful_time < currentCommunicationPoint +
@@ -935,7 +686,6 @@ FMI3_EXPORT fmi3Status fmi3ActivateModelPartition(fmi3Instance instance,
                                                   fmi3ValueReference clockReference,
                                                   fmi3Float64 activationTime)
 {
-    GET("fmi3ActivateModelPartition");
     (void)clockReference; (void)activationTime;
-    return unsupported(m, "fmi3ActivateModelPartition (no Scheduled Execution)");
+    return refuse(instance, "fmi3ActivateModelPartition (no Scheduled Execution)");
 }
