@@ -33,8 +33,9 @@ import tempfile
 import time as _time
 import traceback
 
+from .simulate import SOLVERS
+
 EXIT_OK, EXIT_FAILED, EXIT_INPUT = 0, 1, 2
-SOLVER_CHOICES = ("idas", "cvodes")
 
 
 class CLIError(Exception):
@@ -97,9 +98,9 @@ def _regex(text):
 
 def _solver(text):
     s = text.lower()
-    if s not in SOLVER_CHOICES:
+    if s not in SOLVERS:
         raise argparse.ArgumentTypeError(f"unknown solver {text!r}; choose one of "
-                                         f"{', '.join(SOLVER_CHOICES)}")
+                                         f"{', '.join(SOLVERS)}")
     return s
 
 
@@ -133,8 +134,10 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--interval", type=_positive_float, metavar="DT",
                    help="output interval [s]")
     p.add_argument("--tolerance", type=_tolerance, metavar="TOL", help="relative tolerance")
-    p.add_argument("--solver", type=_solver, metavar="{idas,cvodes}",
-                   help="SUNDIALS integrator (default: CVODES for an ODE, IDAS for a DAE)")
+    p.add_argument("--solver", type=_solver, metavar="{idas,cvodes,radau}",
+                   help="integrator: SUNDIALS IDAS or CVODES (the default: CVODES for an ODE, "
+                        "IDAS for a DAE), or radau (Radau IIA of order 5, for accuracy: "
+                        "long conservative runs)")
     p.add_argument("--output", "-o", metavar="FILE",
                    help="result file, .csv or .mat (default: MODELNAME.csv here)")
     p.add_argument("--filter", type=_regex, metavar="REGEX",

@@ -5,7 +5,7 @@ from .compiler.pipeline import CompiledModel, compile_model
 from .lang.component import ModelError
 from .solver.simulate import SimulationError, SimulationOptions, Simulator, parameter_vector
 
-SOLVERS = ("cvodes", "idas")
+SOLVERS = ("cvodes", "idas", "radau")
 
 
 def options_for(compiled: CompiledModel, start_time=None, stop_time=None, interval=None,

@@ -430,7 +430,7 @@ class Experiment:
     """Simulation settings declared on a model (Modelica's experiment annotation).
 
     interval None means (stop_time - start_time)/500; solver None chooses CVODES for an ODE
-    and IDAS for a DAE. variable_filter (OpenModelica's variableFilter) is a regular
+    and IDAS for a DAE ('radau': Radau IIA of order 5, for either). variable_filter (OpenModelica's variableFilter) is a regular
     expression: the variables whose full name it matches (re.search) are written to result
     files by default (the CLI's --filter overrides it); None writes every variable.
     """

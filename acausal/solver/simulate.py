@@ -3,7 +3,7 @@
 The run is split into segments at time events (instants known in advance: relations of
 time and parameters, such as a Step's startTime, and time-table breakpoints). Each segment is
 integrated by SUNDIALS through ``casadi.integrator`` (CVODES for an ODE, IDAS for an index-1
-DAE) on the output grid in chunks; between events every condition is frozen, so the
+DAE), or on request by the Radau IIA integrator of :mod:`.radau`, on the output grid in chunks; between events every condition is frozen, so the
 integrator sees a smooth model. After each chunk the crossings are checked and located, and
 at an event the result gets the left limit, the event iteration runs and the result gets the
 right limit (:mod:`.events`); ``terminate`` ends the run with status 'terminated'. Where the
@@ -26,6 +26,7 @@ from .errors import SimulationError
 from .events import MAX_EVENT_ITERATIONS, EventHandling
 from .initialize import Initializer
 from .output import ResultAssembly, Rows, merge_parts
+from .radau import RadauIntegrator
 from .tables import TimeTables
 
 CHUNK = 100000          # output points per integrator call (a restart costs accuracy and time)
@@ -39,7 +40,7 @@ class SimulationOptions:
     stop_time: float
     interval: float
     tolerance: float
-    solver: str          # 'cvodes' or 'idas'
+    solver: str          # 'cvodes', 'idas' or 'radau'
     event_tolerance: float = 1e-12
 
 
@@ -227,6 +228,9 @@ class Simulator(EventHandling, TimeTables, ResultAssembly):
             Z = np.column_stack([self.solve_alg(x, z, p, d, t) for t in times]) if self.nz \
                 else np.zeros((0, len(times)))
             return np.zeros((0, len(times))), Z
+        if opts.solver == "radau":
+            return self._radau(opts.tolerance).integrate(float(t0), times, x, z,
+                                                          np.concatenate([p, d]))
         options = self._integrator_options(opts)
         F = ca.integrator("F", opts.solver, self.dae_integrated, float(t0),
                           list(map(float, times)), options)
@@ -245,6 +249,18 @@ class Simulator(EventHandling, TimeTables, ResultAssembly):
         Z = np.array(r["zf"]).reshape(self.nz, len(times)) if self.nz else \
             np.zeros((0, len(times)))
         return X, Z
+
+    def _radau(self, tol):
+        """The Radau IIA integrator of the integrated DAE at relative tolerance tol (built
+        once per tolerance and DAE; the absolute tolerances as for IDAS)."""
+        key = (tol, id(self.dae_integrated))
+        cache = self.__dict__.setdefault("_radau_integrators", {})
+        if key not in cache or cache[key][0] is not self.dae_integrated:
+            atol = self._absolute_tolerances(tol)
+            cache[key] = (self.dae_integrated, RadauIntegrator(
+                self.dae_integrated, tol, tol * 1e-2 if atol is None else atol,
+                max_steps=getattr(self, "_max_steps", 100000)))
+        return cache[key][1]
 
     #: absolute tolerance (times the nominal value where there is one) of the accelerations
     #: of an index-reduced system: far above their size, so out of IDAS' error test in effect

@@ -38,10 +38,12 @@ def load_model(name: str):
 
 
 @functools.lru_cache(maxsize=None)
-def run_example(name: str) -> tuple[Result, Path]:
-    """(result, csv path) of `acausal simulate models/msl/<name>.py --output <csv>`."""
-    csv = _OUT / f"{name}.csv"
-    code = cli_main(["simulate", str(MODELS / f"{name}.py"), "--output", str(csv), "--quiet"])
+def run_example(name: str, solver: str | None = None) -> tuple[Result, Path]:
+    """(result, csv path) of `acausal simulate models/msl/<name>.py --output <csv>` (with
+    `--solver <solver>` where one is given)."""
+    csv = _OUT / f"{name}{'-' + solver if solver else ''}.csv"
+    code = cli_main(["simulate", str(MODELS / f"{name}.py"), "--output", str(csv), "--quiet"]
+                    + (["--solver", solver] if solver else []))
     if code != 0:
         raise AssertionError(f"acausal simulate {name}.py exited with {code}")
     return Result.read(csv), csv

@@ -58,3 +58,13 @@ def test_independent_tool_accepts_the_result(name, msl_reference, compare_tool):
     run = subprocess.run([sys.executable, str(compare_tool), str(folder / "reference.csv"),
                           str(csv), "--rel", str(REL)], capture_output=True, text=True)
     assert run.returncode == 0, run.stdout + run.stderr
+
+
+@pytest.mark.parametrize("name", EXAMPLES)
+def test_inside_the_msl_tube_with_radau(name, msl_reference):
+    """The same examples with `--solver radau` (Radau IIA instead of SUNDIALS): inside the
+    tube as well (events, time tables, index-reduced loops and friction included)."""
+    folder = msl_reference(name)
+    result, _ = run_example(name, "radau")
+    report = compare(folder / "reference.csv", result, rel=REL)
+    assert report.passed, str(report)
