@@ -14,6 +14,9 @@
    same process, best of 5; the ratio is printed for both acausal runs. The hand ODE is first checked to be the same system: its joint
    angles must agree with acausal's revolute1.phi and revolute2.phi over the run (the script
    fails if the maximum difference exceeds ANGLE_TOL).
+   The same system without the damper over 20 s at rtol 1e-8 with CVODES and with Radau
+   IIA: simulation time and energy drift (goal: constant to 1e-7 of the largest kinetic
+   energy), the energy from the hand-derived formulas.
 3. An N-link planar pendulum chain (N = 5, 10, 20, 50 revolute joints about z, links
    alternately BodyCylinder and BodyShape, 0.2 m each) built from
    acausal.library.mechanics.multibody like the MSL examples: compile time (with time/N and
@@ -49,6 +52,7 @@ SIZES = (5, 10, 20, 50)
 CHAIN_STOP, CHAIN_INTERVAL = 2.0, 2e-3
 LINK = 0.2                     # chain link length [m]
 GOAL_DP_RATIO, GOAL_FOURBAR, GOAL_N50 = 2.0, 0.3, 10.0
+ENERGY_STOP, GOAL_DRIFT = 20.0, 1e-7
 
 
 
@@ -59,16 +63,18 @@ def stages(compiled) -> str:
 
 # --- the hand-derived DoublePendulum ------------------------------------------------------
 
-def double_pendulum_ode():
+def double_pendulum_ode(d=0.1):
     """Minimal-coordinate ODE of MSL's DoublePendulum; x = (phi1, phi2, w1, w2), the
     relative joint angles and speeds of revolute1 and revolute2 (as acausal names them).
+    Returns (dae, x0, energy): energy(x) gives (T, V), the kinetic and potential energy of
+    the two boxes.
 
     Each BodyBox: r = {0.5, 0, 0}, width = height = 0.06 m, density 7700 kg/m3, so
     m = 7700*0.5*0.06*0.06 = 13.86 kg, centre of mass at 0.25 m along the box and
     I_zz = m*(L^2 + W^2)/12 about it. Planar motion in x-y, gravity along -y, joints about z;
     the damper adds the torque -d*w1 to joint 1. Lagrange's equations
     M(q) qdd = Q - dM/dt qd + dT/dq - dV/dq, derived symbolically by CasADi."""
-    L, W, rho, d = 0.5, 0.06, 7700.0, 0.1
+    L, W, rho = 0.5, 0.06, 7700.0
     m = rho * L * W * W
     a = L / 2
     Izz = m * (L * L + W * W) / 12
@@ -86,7 +92,8 @@ def double_pendulum_ode():
     Q = ca.vertcat(-d * qd[0], 0)
     rhs = Q - ca.jtimes(ca.gradient(T, qd), q, qd) + ca.gradient(T, q) - ca.gradient(V, q)
     qdd = ca.solve(M, rhs)
-    return {"x": x, "ode": ca.simplify(ca.vertcat(qd, qdd))}, np.zeros(4)
+    return ({"x": x, "ode": ca.simplify(ca.vertcat(qd, qdd))}, np.zeros(4),
+            ca.Function("energy", [x], [T, V]))
 
 
 def hand_integrator(dae, grid, rtol):
@@ -164,7 +171,7 @@ def bench_hand(row: dict, n=5) -> float:
     if np.any(np.diff(t) <= 0):
         raise SystemExit("DoublePendulum result has repeated time points (events?); the "
                          "hand ODE comparison assumes a plain grid")
-    dae, x0 = double_pendulum_ode()
+    dae, x0, _ = double_pendulum_ode()
     F = hand_integrator(dae, grid, opts.tolerance)
     xf = np.asarray(F(x0=x0)["xf"])
     diffs = {}
@@ -193,6 +200,33 @@ def bench_hand(row: dict, n=5) -> float:
           f"{'met' if ratio <= GOAL_DP_RATIO else 'NOT met'} (all columns), "
           f"{'met' if ratio_sig <= GOAL_DP_RATIO else 'NOT met'} (4 signals)")
     return t_hand
+
+
+def bench_energy(compiled, n=3) -> dict:
+    """DoublePendulum without its damper (damper.d = 0) over ENERGY_STOP s at rtol 1e-8 with
+    each integrator: simulation time (best of n, joint signals as result) and the energy
+    drift max |E - E(0)| / max T, E evaluated by the hand-derived formulas from the
+    simulated joint angles and speeds (an independent formulation of the energy)."""
+    _, _, energy = double_pendulum_ode(d=0.0)
+    sim = Simulator(compiled)
+    p = parameter_vector(compiled, {"damper.d": 0.0})
+    names = ("revolute1.phi", "revolute2.phi", "revolute1.w", "revolute2.w")
+    out = {}
+    for solver in ("cvodes", "radau"):
+        opts = options_for(compiled, stop_time=ENERGY_STOP, interval=0.01, tolerance=1e-8,
+                           solver=solver)
+        t_run, res = best_of(lambda: sim.run(opts, p, variable_filter=signal_filter(names)), n)
+        X = np.vstack([res[v] for v in names])
+        K, V = (np.asarray(e).ravel() for e in energy.map(X.shape[1])(X))
+        E = K + V
+        out[solver] = (t_run, float(np.max(np.abs(E - E[0])) / np.max(K)))
+    (t_c, d_c), (t_r, d_r) = out["cvodes"], out["radau"]
+    print(f"DoublePendulum without damper, {ENERGY_STOP:g} s at rtol 1e-8 (goal: energy "
+          f"constant to {GOAL_DRIFT:g} of max T): cvodes {t_c * 1e3:.0f} ms, drift {d_c:.1e} "
+          f"({'met' if d_c < GOAL_DRIFT else 'NOT met'}); radau {t_r * 1e3:.0f} ms, drift "
+          f"{d_r:.1e} ({'met' if d_r < GOAL_DRIFT else 'NOT met'}); time ratio radau/cvodes "
+          f"{t_r / t_c:.1f}")
+    return out
 
 
 def bench_chain(n: int) -> dict:
@@ -239,6 +273,7 @@ def main(argv=None):
     dp = bench_msl("DoublePendulum", ("revolute1.phi", "revolute1.w", "revolute2.phi",
                                       "revolute2.w"))
     t_hand = bench_hand(dp)
+    drift = bench_energy(dp["compiled"])
     fb = bench_msl("Fourbar1", ("j1.phi", "j1.w"))
     print(f"{'':16s} Fourbar1 simulation goal < {GOAL_FOURBAR:g} s: "
           f"{'met' if fb['simulate'] < GOAL_FOURBAR else 'NOT met'} (all columns), "
@@ -273,6 +308,9 @@ def main(argv=None):
           f"{dp['simulate_signals'] / t_hand:.1f}x) hand ODE {t_hand:.4f} s / <= 2x |")
     print(f"| Fourbar1 (5 s) | {fb['compile']:.2f} | {fb['simulate']:.3f} (2 signals: "
           f"{fb['simulate_signals']:.3f}) | goal < {GOAL_FOURBAR:g} s |")
+    for solver, (t_run, d) in drift.items():
+        print(f"| DoublePendulum, no damper ({ENERGY_STOP:g} s, rtol 1e-8, {solver}) | - | "
+              f"{t_run:.3f} | energy drift {d:.1e} / < {GOAL_DRIFT:g} |")
     for r in chain:
         if r["compile"] is None:
             print(f"| chain N = {r['n']} ({CHAIN_STOP:g} s) | failed | - | - |")
