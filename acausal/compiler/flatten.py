@@ -114,6 +114,7 @@ class ConnectionGraph:
         self.cuts: list[LoopCut] = []
         self.depth: dict[str, int] = {}
         self.branch_partner: dict[str, str] = {}
+        self.tree = nx.Graph()      # the spanning tree (nodes: record names and "<root>")
 
     def add(self, rec: Record):
         self.nodes.setdefault(rec._full, rec)
@@ -132,7 +133,7 @@ class ConnectionGraph:
         for r, prio in self.potential_roots.items():
             if r not in self.definite_roots:
                 g.add_edge("<root>", r, key=f"proot:{r}", weight=big + prio)
-        tree = nx.Graph()
+        tree = self.tree
         tree.add_nodes_from(g.nodes)
         in_tree = set()
         for u, v, key, _ in nx.minimum_spanning_edges(g, algorithm="kruskal", keys=True,
@@ -156,6 +157,24 @@ class ConnectionGraph:
             raise ModelError("over-determined records without a root: " + ", ".join(unrooted[:6])
                              + " (connect them to a component that declares root(), e.g. a "
                                "World, or give one potential_root())")
+
+    def loop_components(self, cut: LoopCut) -> list:
+        """The components the kinematic loop closed by ``cut`` runs through, in order along
+        it. Each record on the spanning tree's path from cut.a to cut.b counts for the
+        outermost component around it that holds a record on the path itself (a body's inner
+        frames count as the body; the model itself is left out)."""
+        path = [n for n in nx.shortest_path(self.tree, cut.a, cut.b) if n != "<root>"]
+        holders = {id(_owner_component(self.nodes[n])) for n in path}
+        owners = []
+        for name in path:
+            c = a = _owner_component(self.nodes[name])
+            while a._parent is not None:
+                if id(a) in holders and a._parent is not None:
+                    c = a
+                a = a._parent
+            if c._parent is not None and c not in owners:
+                owners.append(c)
+        return owners
 
     def is_root(self, rec: Record) -> bool:
         return rec._full in self.roots

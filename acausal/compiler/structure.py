@@ -166,7 +166,33 @@ def check_structure(am: AliasModel) -> StructureReport:
                   f"'{cont[j].owner or 'the model'}')" for j in under[:20]]
         if len(under) > 20:
             lines.append(f"  ... and {len(under) - 20} more")
+    lines[1:1] = _loop_hints(am.flat.graph, [eqs[i] for i in over])
     raise StructuralError("\n".join(lines), [eqs[i] for i in over], [cont[j] for j in under])
+
+
+def _loop_hints(graph, over) -> list[str]:
+    """What to do where equality-constraint residues of a kinematic loop are among the
+    over-determined equations: the loop named by its components. A loop of revolute joints
+    with parallel axes (a planar loop) closes with 3 of the 6 cut conditions only, so the
+    orientation residue over-determines it (and its cut forces along the axes are not
+    unique); MSL's answer is to close it with a RevolutePlanarLoopConstraint."""
+    lines = []
+    for cut in graph.cuts:
+        tag = f"equalityConstraint({cut.a}, {cut.b})"
+        if not any(e.kind == "loop-residue" and e.text.startswith(tag) for e in over):
+            continue
+        loop = graph.loop_components(cut)
+        names = ", ".join(f"{c._full} ({type(c).__name__})" for c in loop)
+        revolutes = [c._full for c in loop if type(c).__name__ == "Revolute"]
+        lines.append(
+            f"the kinematic loop closed at {cut.origin or cut} runs through {names}; its "
+            f"orientation residue is among the over-determined equations. If the loop is planar (its revolute joints have "
+            f"parallel axes), only 3 of the 6 loop-closure conditions are independent and the "
+            f"cut forces along the axes are not unique: replace one of its revolute joints"
+            + (f" ({', '.join(revolutes)})" if revolutes else "")
+            + " by RevolutePlanarLoopConstraint, which closes the loop with the conditions in "
+              "the plane only (not the joint that carries the states)")
+    return lines
 
 
 def _is_discrete_equation(eq, cont_names, disc):

@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import importlib.util
 import math
+import re
 from pathlib import Path
 
 import casadi as ca
@@ -22,6 +23,7 @@ import pytest
 
 from acausal import (Experiment, Model, ModelError, Parameter, ParameterError, Variable,
                      connect, der)
+from acausal.compiler.errors import StructuralError
 from acausal.compiler.pipeline import compile_model
 from acausal.library.blocks.sources import Constant
 from acausal.library.mechanics import multibody as mb
@@ -302,6 +304,7 @@ class SlidingCrank(Model):
     phi0 = 0 puts the rod along x, where the compiler divides by eRod_a[2] = 0."""
     experiment = Experiment(stop_time=1.0, interval=0.01)
     phi0 = 0.3
+    slider_line = None          # a point of the slider's line other than the origin
 
     def build(self):
         self.world = mb.World(gravityType="NoGravity")
@@ -316,10 +319,33 @@ class SlidingCrank(Model):
         connect(self.world.frame_b, self.crank_joint.frame_a)
         connect(self.inertia.flange_b, self.crank_joint.axis)
         connect(self.crank_joint.frame_b, self.crank.frame_a)
-        connect(self.world.frame_b, self.slider.frame_a)
+        if self.slider_line is None:
+            connect(self.world.frame_b, self.slider.frame_a)
+        else:
+            self.offset = mb.FixedTranslation(r=list(self.slider_line))
+            connect(self.world.frame_b, self.offset.frame_a)
+            connect(self.offset.frame_b, self.slider.frame_a)
         connect(self.slider.frame_b, self.slider_mass.frame_a)
         connect(self.crank.frame_b, self.rod.frame_a)
         connect(self.rod.frame_b, self.slider.frame_b)
+
+
+class UnreachableSlider(SlidingCrank):
+    """SlidingCrank with the slider's line moved 0.5 m off the crank axis: the crank tip
+    (0.1 m) and the rod (0.3 m) cannot reach it, the loop cannot be closed."""
+
+    slider_line = (0.0, 0.5, 0.0)
+
+
+def test_a_loop_that_cannot_close_names_the_joint_and_the_residual():
+    with pytest.raises(ModelError) as info:
+        simulate(UnreachableSlider)
+    text = str(info.value)
+    assert "rod.constraintResidue" in text and "[component, rod]" in text
+    residual = float(re.search(r"rod\]: residual (-?[0-9.e+-]+)", text).group(1))
+    # the closest the rod end gets to the slider line is 0.5 - 0.1 = 0.4 m > 0.3 m: the
+    # residue |rRod|^2 - L^2 stays at or below 0.3^2 - 0.4^2 = -0.07
+    assert residual <= -0.07 + 1e-9
 
 
 class SlidingCrankAtDeadPoint(SlidingCrank):
@@ -892,18 +918,23 @@ class PlanarFourbar(Model):
     RevolutePlanarLoopConstraint (j3: two position constraints, no orientation residue).
     Generic start (crank at 1.2 rad); j2 and j4 start from guesses."""
     experiment = Experiment(stop_time=1.0, interval=0.01, tolerance=1e-9)
+    n = (0.0, 0.0, 1.0)          # the joint axes
+
+    def closing_joint(self):
+        return mb.RevolutePlanarLoopConstraint(n=list(self.n))
 
     def build(self):
+        n = list(self.n)
         self.world = mb.World()
-        self.j1 = mb.Revolute(phi={"fixed": True, "start": 1.2},
+        self.j1 = mb.Revolute(n=n, phi={"fixed": True, "start": 1.2},
                               w={"fixed": True, "start": 1.0}, stateSelect="always")
         self.crank = mb.BodyBox(r=[0.3, 0, 0], width=0.02)
-        self.j2 = mb.Revolute(phi={"start": -0.8})
+        self.j2 = mb.Revolute(n=n, phi={"start": -0.8})
         self.coupler = mb.BodyBox(r=[1.0, 0, 0], width=0.02)
         self.base = mb.FixedTranslation(r=[1.0, 0, 0])
-        self.j4 = mb.Revolute(phi={"start": 1.9})
+        self.j4 = mb.Revolute(n=n, phi={"start": 1.9})
         self.rocker = mb.BodyBox(r=[0.7, 0, 0], width=0.02)
-        self.j3 = mb.RevolutePlanarLoopConstraint()
+        self.j3 = self.closing_joint()
         connect(self.world.frame_b, self.j1.frame_a)
         connect(self.j1.frame_b, self.crank.frame_a)
         connect(self.crank.frame_b, self.j2.frame_a)
@@ -926,6 +957,31 @@ def test_planar_loop_constraint_closes_a_four_bar_and_conserves_energy():
     E, K = energy(res, c, ["crank.body", "coupler.body", "rocker.body"])
     assert np.max(np.abs(E - E[0])) < 1e-6 * np.max(K)
     assert np.ptp(res["j4.phi"]) > 0.1
+
+
+class PlanarFourbarOfRevolutes(PlanarFourbar):
+    """PlanarFourbar closed by a plain Revolute j3: a planar loop of revolute joints, whose
+    full orientation residue over-determines the loop."""
+
+    def closing_joint(self):
+        return mb.Revolute(n=list(self.n))
+
+
+class TiltedPlanarFourbarOfRevolutes(PlanarFourbarOfRevolutes):
+    """The same with the parallel axes along (0, 0.6, 0.8) (the links stay perpendicular)."""
+    n = (0.0, 0.6, 0.8)
+
+
+@pytest.mark.parametrize("model", [PlanarFourbarOfRevolutes, TiltedPlanarFourbarOfRevolutes])
+def test_planar_loop_of_revolutes_is_diagnosed_with_the_loop_named(model):
+    with pytest.raises(StructuralError) as info:
+        compile_model(model)
+    text = str(info.value)
+    hint = next(line for line in text.splitlines() if "kinematic loop" in line)
+    for part in ("j1 (Revolute)", "j2 (Revolute)", "j3 (Revolute)", "j4 (Revolute)",
+                 "crank (BodyBox)", "coupler (BodyBox)", "rocker (BodyBox)",
+                 "base (FixedTranslation)", "RevolutePlanarLoopConstraint", "planar"):
+        assert part in hint, (part, hint)
 
 
 class CrankWithUniversalSpherical(SlidingCrank):
