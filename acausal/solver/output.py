@@ -163,23 +163,30 @@ class ResultAssembly:
         return Zn
 
     def _output_columns(self, Xm, Zm, Pm, Dm, T):
-        """The result columns as an (points x columns) array: every source (states,
-        algebraic, discrete, parameters, computed outputs, constants) stacked once, the
-        columns gathered from it in one indexing operation, then the signs applied."""
+        """The result columns as an (points x columns) array: the rows the plan uses of every
+        source (states, algebraic, discrete, parameters, computed outputs, constants)
+        stacked once, the columns gathered from that in one indexing operation, then the
+        signs applied."""
         plan, f = self._plan
         n = len(T)
         if f.numel_out():
             F = self.mapped(f, n)(Xm, Zm, Pm, Dm, np.asarray(T)[None, :])
         else:
             F = np.zeros((0, n))
-        consts = np.array([[q[1]] for q in plan if q[0] == "c"]).reshape(-1, 1)
-        sources = {"x": Xm, "z": Zm, "d": Dm, "p": Pm, "f": F, "c": consts}
-        offset, at = {}, 0
-        for kind, source in sources.items():
-            offset[kind], at = at, at + len(source)
-        stacked = np.vstack([np.broadcast_to(s, (len(s), n)) for s in sources.values()])
-        const_index = iter(range(len(consts)))
-        index = [offset["c"] + next(const_index) if kind == "c" else offset[kind] + k
+        sources = {"x": Xm, "z": Zm, "d": Dm, "p": Pm, "f": F}
+        used = {kind: sorted({k for kd, k, _ in plan if kd == kind}) for kind in sources}
+        blocks, position = [], {}
+        for kind, rows in used.items():
+            for r in rows:
+                position[kind, r] = len(position)
+            if rows:
+                blocks.append(np.broadcast_to(sources[kind][rows], (len(rows), n)))
+        consts = [k for kind, k, _ in plan if kind == "c"]
+        if consts:
+            blocks.append(np.broadcast_to(np.array(consts)[:, None], (len(consts), n)))
+        stacked = np.vstack(blocks) if blocks else np.zeros((0, n))
+        const_index = iter(range(len(position), len(position) + len(consts)))
+        index = [next(const_index) if kind == "c" else position[kind, k]
                  for kind, k, _ in plan]
         data = stacked[index]
         negative = [j for j, (_, _, sign) in enumerate(plan) if sign < 0]

@@ -232,10 +232,11 @@ class Simulator(EventHandling, TimeTables, ResultAssembly):
             return self._radau(opts.tolerance).integrate(float(t0), times, x, z,
                                                           np.concatenate([p, d]))
         options = self._integrator_options(opts)
+        pd = np.concatenate([p, d])
         F = ca.integrator("F", opts.solver, self.dae_integrated, float(t0),
                           list(map(float, times)), options)
         try:
-            r = F(x0=x, z0=z, p=np.concatenate([p, d]))
+            return self._run_integrator(F, x, z, pd, len(times))
         except RuntimeError as err:
             if "IDACalcIC" not in str(err):
                 raise
@@ -244,11 +245,23 @@ class Simulator(EventHandling, TimeTables, ResultAssembly):
             options["calc_ic"] = False
             F = ca.integrator("F", opts.solver, self.dae_integrated, float(t0),
                               list(map(float, times)), options)
-            r = F(x0=x, z0=z, p=np.concatenate([p, d]))
-        X = np.array(r["xf"]).reshape(self.nx, len(times))
-        Z = np.array(r["zf"]).reshape(self.nz, len(times)) if self.nz else \
-            np.zeros((0, len(times)))
-        return X, Z
+            return self._run_integrator(F, x, z, pd, len(times))
+
+    def _run_integrator(self, F, x, z, pd, n):
+        """(X, Z) at the n output points of integrator F from (x, z) with parameters pd,
+        evaluated through a FunctionBuffer on numpy memory (no DM conversions of the
+        results; column-major (nx x n) = C-ordered (n x nx))."""
+        buf, run = F.buffer()
+        x0, z0, pd = (np.ascontiguousarray(v, dtype=float) for v in (x, z, pd))
+        X, Z = np.empty((n, self.nx)), np.empty((n, self.nz))
+        for name, v in (("x0", x0), ("z0", z0), ("p", pd)):
+            if v.size:
+                buf.set_arg(F.index_in(name), memoryview(v))
+        buf.set_res(F.index_out("xf"), memoryview(X))
+        if self.nz:
+            buf.set_res(F.index_out("zf"), memoryview(Z))
+        run()
+        return X.T, Z.T
 
     def _radau(self, tol):
         """The Radau IIA integrator of the integrated DAE at relative tolerance tol (built
