@@ -493,57 +493,19 @@ def _structural_parameters(tree) -> dict:
     return out
 
 
-def _class_declaration(parent, local: str):
-    """The class-level Component declaration ``local`` of parent's class, or None."""
-    from .lang.component import Component
-    for cls in type(parent).__mro__:
-        decl = vars(cls).get(local)
-        if decl is not None:
-            return decl if isinstance(decl, Component) else None
-    return None
-
-
 def _modifier_tree(component, local: str, value) -> dict:
     """Constructor modifiers for the root model that set structural parameter ``local`` of
-    ``component``, a component reached from the root through class-level declarations only.
+    ``component``: one dict per level, keyed by each component's local name from the root
+    down (``{"controlUnit": {"axis[1]": {"controllerType": "PID"}}}``), whether the
+    component is declared at class level, created in build() or an element of a list.
 
-    Modifiers declared along the path are kept (outer ones win, as in Modelica); raises
-    CLIError when some component on the path is created in build()."""
-    chain = []            # [(parent, local name, declaration)] from the root down
+    The language merges them into what the declarations and build() give each component
+    (outer modifiers win, as in Modelica), so nothing else along the path is repeated here."""
+    level = {local: value}
     c = component
     while c._parent is not None:
-        decl = _class_declaration(c._parent, c._local)
-        if decl is None:
-            raise CLIError(
-                f"structural parameter {component.full_name(local)} belongs to "
-                f"{_describe_component(component)}, which is created in build() of "
-                f"{_describe_component(c._parent)} (not declared at class level), so it "
-                f"cannot be overridden from the command line; if build() takes it from a "
-                f"parameter of {_describe_component(c._parent)}, override that one")
-        chain.append((c._parent, c._local, decl))
+        level = {c._local: level}
         c = c._parent
-    chain.reverse()
-    names = [n for _, n, _ in chain]
-
-    def declared(depth: int) -> list[dict]:
-        """Modifiers for the component at chain depth ``depth`` (its own declaration first,
-        then what the enclosing declarations say about it, innermost first)."""
-        found = [chain[depth][2]._modifiers]
-        for j in range(depth - 1, -1, -1):
-            m = chain[j][2]._modifiers
-            for n in names[j + 1:depth + 1]:
-                m = m.get(n) if isinstance(m, dict) else None
-            if isinstance(m, dict):
-                found.append(m)
-        return found
-
-    level = {local: value}
-    for depth in range(len(chain) - 1, -1, -1):
-        merged = {}
-        for m in declared(depth):
-            merged.update(m)
-        merged.update(level)
-        level = {names[depth]: merged}
     return level
 
 
@@ -563,19 +525,16 @@ def _coerce_structural(name: str, current, value):
     return value
 
 
-def _deep_merge(a: dict, b: dict) -> dict:
-    out = dict(a)
-    for k, v in b.items():
-        out[k] = _deep_merge(out[k], v) if isinstance(out.get(k), dict) and isinstance(v, dict) \
-            else v
-    return out
-
-
 def compile_with_overrides(model_cls, overrides: dict):
-    """compile_model with --param overrides; structural ones are given as constructor
-    modifiers (compile_model's overrides cover Real parameters)."""
+    """compile_model with --param overrides: structural ones (of any component, however it
+    was created) become nested constructor modifiers of the root model, ``model_cls(**...)``,
+    so the model is built again with them; Real ones are compile_model's overrides.
+
+    Names are checked against the instance tree of the model as it is: a misspelt one gets
+    the closest names, a value of the wrong type or a variable a one-paragraph CLIError."""
     from .compiler.instantiate import instantiate
     from .compiler.pipeline import compile_model
+    from .lang.component import _merge_modifiers
     if not overrides:
         return compile_model(model_cls)
     tree = instantiate(model_cls)
@@ -588,7 +547,7 @@ def compile_with_overrides(model_cls, overrides: dict):
         if name in structural:
             comp, local = structural[name]
             value = _coerce_structural(name, comp._structural[local], value)
-            modifiers = _deep_merge(modifiers, _modifier_tree(comp, local, value))
+            modifiers = _merge_modifiers(modifiers, _modifier_tree(comp, local, value))
         elif name in real_names:
             if isinstance(value, str):
                 raise CLIError(f"--param {name}={value!r}: {name} is a Real parameter; give "

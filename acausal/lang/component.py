@@ -40,12 +40,14 @@ class ParameterError(ModelError):
 
 
 def _change_hint(component, name: str, full: str) -> str:
-    """Where to change a parameter: --param for a Real one; for a structural one of a
-    sub-component, the model's own structural parameter that holds the same value (the
-    model passes it down), if any, since only the model's can be set from outside."""
+    """Where to change a parameter: in the model or with --param (a structural parameter of
+    a sub-component too: the CLI passes it down as a modifier); for a structural one of a
+    sub-component, also the model's own structural parameter that holds the same value, if
+    any, since the model may pass that one down."""
+    hint = f"Change it in the model or with --param {full}=VALUE."
     structural = getattr(component, "_structural", None) or {}
     if name not in structural or getattr(component, "_parent", None) is None:
-        return f"Change it in the model or with --param {full}=VALUE."
+        return hint
     root = component
     while root._parent is not None:
         root = root._parent
@@ -53,10 +55,9 @@ def _change_hint(component, name: str, full: str) -> str:
     given = [k for k, v in (getattr(root, "_structural", None) or {}).items()
              if type(v) is type(own) and v == own]
     if given:
-        return (f"The model {type(root).__name__} passes its parameter {given[0]} here: change "
-                f"that one, e.g. --param {given[0]}=VALUE.")
-    return ("It is structural (fixed when the model is built): change the value the model "
-            "gives it.")
+        return (f"{hint} If the model {type(root).__name__} passes its parameter {given[0]} "
+                f"here, change that one instead (--param {given[0]}=VALUE).")
+    return hint
 
 
 def _fmt_value(v):
@@ -239,20 +240,17 @@ class Component:
             object.__setattr__(self, name, value)
             return
         if isinstance(value, Component) and not value._attached:
-            # a modifier of the enclosing component for this sub-component created in
-            # build() (e.g. DC_PermanentMagnet(la={"i": {"nominal": 5}})): outer ones win
-            outer = self._modifiers.pop(name, None)
-            if outer is not None and not isinstance(outer, dict):
-                raise ModelError(f"{type(self).__name__} '{self.full_name()}': the modifier "
-                                 f"{name}={outer!r} is for the sub-component {name} "
-                                 f"({type(value).__name__}); give a dict of its parameters "
-                                 f"and variables, e.g. {name}={{'x': {{'start': 1}}}}")
-            if outer:
-                value._modifiers.update(_merge_modifiers(value._modifiers, outer))
+            self._pass_modifiers(name, value)
             value._attach(self, name, self._table)
         elif isinstance(value, (list, tuple)) and value and all(
                 isinstance(v, Component) and not v._attached for v in value):
+            if name in self._modifiers:
+                raise ModelError(f"{type(self).__name__} '{self.full_name()}': the modifier "
+                                 f"{name}={self._modifiers[name]!r} is for the list {name} of "
+                                 f"{len(value)} components; give each element its own, "
+                                 f"e.g. **{{'{name}[1]': {{'x': {{'start': 1}}}}}}")
             for i, v in enumerate(value):
+                self._pass_modifiers(f"{name}[{i + 1}]", v)
                 v._attach(self, f"{name}[{i + 1}]", self._table)
             value = list(value)
         elif isinstance(value, Variable):
@@ -297,9 +295,7 @@ class Component:
                 val = self._declare_variable(attr, decl, mods.pop(attr, None))
             else:
                 val = type(decl)(**decl._modifiers)
-                sub_mods = mods.pop(attr, None)
-                if isinstance(sub_mods, dict):
-                    val._modifiers.update(sub_mods)
+                self._pass_modifiers(attr, val)
                 val._attach(self, attr, table)
             object.__setattr__(self, attr, val)
         _builders.append(self)
@@ -316,6 +312,23 @@ class Component:
             raise ModelError(f"{type(self).__name__} '{self.full_name()}' has no parameter or "
                              f"variable {', '.join(bad)}; its parameters are: "
                              f"{', '.join(self.parameter_names()) or 'none'}")
+
+    def _pass_modifiers(self, name: str, sub: "Component"):
+        """Merge the modifier this component was given for its sub-component ``name`` (a
+        class-level declaration, one created in build(), or an element ``axis[1]`` of a list
+        created in build()) into the modifiers ``sub`` was created with: outer ones win,
+        attribute by attribute, as in Modelica."""
+        outer = self._modifiers.pop(name, None)
+        if outer is None:
+            return
+        if not isinstance(outer, dict):
+            example = (f"{name}=" if name.isidentifier() else f"**{{'{name}': ") + \
+                "{'x': {'start': 1}}" + ("" if name.isidentifier() else "}")
+            raise ModelError(f"{type(self).__name__} '{self.full_name()}': the modifier "
+                             f"{name}={outer!r} is for the sub-component {name} "
+                             f"({type(sub).__name__}); give a dict of its parameters and "
+                             f"variables, e.g. {example}")
+        object.__setattr__(sub, "_modifiers", _merge_modifiers(sub._modifiers, outer))
 
     def parameter_names(self):
         return [p.name.rsplit(".", 1)[-1] for p in self._parameters] + list(self._structural)

@@ -3,8 +3,8 @@ open with the reason for each choice.
 
 Every number here is the default of a Real parameter of the model (models/sp7.py), so each can
 be changed for a run with ``--param FULL.NAME=VALUE``; the full names are given in brackets.
-(Structural choices of components created in build(), such as a controller type, are changed
-in Python: ``DCPositionAxis(controllerType=...)``.)
+Structural choices such as an axis's controller type are set the same way:
+``--param "controlUnit.axis[1].controllerType='PID'"``.
 Units: SI (kg, m, kg.m2, V, A, Ohm, H, rad/s, s).
 
 Published (../shared/sp7/README.md)

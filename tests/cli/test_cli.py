@@ -115,7 +115,8 @@ class Stopper(Model):
         return [der(self.x) == 1.0, when(time >= 1.5, terminate("enough at 1.5"))]
 '''
 
-# structural parameters: n sizes a vector, on the model and on class-level sub-components
+# structural parameters: n sizes a vector, on the model, on class-level sub-components and on
+# one created in build() (b: n = m)
 DECAY = '''
 from acausal.lang import Model, Component, Experiment, Parameter, IntegerParameter, Variable, der
 
@@ -143,6 +144,48 @@ class Decays(Model):
 
     def build(self):
         self.b = Decay(n=self.m)
+'''
+
+# structural parameters of components created in build(), down to depth 3 and in a list:
+# plant.rack (build) -> rack.bank (build, size=2) -> bank.cell[1..3] (a list, n = bank.size)
+NESTED = '''
+from acausal.lang import Model, Component, Experiment, Parameter, IntegerParameter, Variable, der
+
+
+class Cell(Component):
+    """n states x[i] = exp(-rate k i t), rate 2 if fast (else 1), 0 if shape is 'flat'."""
+    n = IntegerParameter(2)
+    fast = Parameter(False)
+    shape = Parameter("exp", choices=("exp", "flat"))
+    k = Parameter(1.0)
+
+    def build(self):
+        self.x = Variable(shape=(self.n,), start=1.0, fixed=True)
+
+    def equations(self):
+        rate = (2.0 if self.fast else 1.0) * (0.0 if self.shape == "flat" else 1.0)
+        return [der(self.x[i]) == -rate * self.k * (i + 1) * self.x[i] for i in range(self.n)]
+
+
+class Bank(Component):
+    """Three cells created in build(), each sized by the bank's own size, k = 1, 2, 3."""
+    size = IntegerParameter(3)
+
+    def build(self):
+        self.cell = [Cell(n=self.size, k=float(i + 1)) for i in range(3)]
+
+
+class Rack(Component):
+    def build(self):
+        self.bank = Bank(size=2)
+        self.spare = Cell(fast=True)
+
+
+class Plant(Model):
+    experiment = Experiment(stop_time=1.0, interval=0.1)
+
+    def build(self):
+        self.rack = Rack()
 '''
 
 # y is an algebraic iteration variable: an index-1 DAE, for IDAS only
@@ -322,6 +365,101 @@ def test_param_structural_and_list_values(write, run, tmp_path):
         np.testing.assert_allclose(res[f"g.inner.x[{i + 1}]"], np.exp(-4.0 * (i + 1) * t),
                                    rtol=1e-4, atol=1e-6)
     assert "b.x[2]" in res and "b.x[3]" not in res            # m sizes b in build()
+
+
+def _cell_states(res, cell):
+    return [n for n in res.names if n.startswith(f"{cell}.x[")]
+
+
+def test_param_structural_of_components_created_in_build(write, run, tmp_path):
+    """Depth 2 (rack.bank.size, passed on by build() as every cell's n), depth 3 in a list
+    (rack.bank.cell[2]: n, a bool, and a Real k in the same command) and rack.spare, whose
+    fast=True given by build() is overridden: the outer modifiers win, the other cells keep
+    what build() gives them."""
+    write("nested.py", NESTED)
+    code, _, err = run("simulate", "nested.py", "-o", "default.csv")
+    assert code == 0, err
+    res = Result.read(tmp_path / "default.csv")
+    assert [len(_cell_states(res, f"rack.bank.cell[{i}]")) for i in (1, 2, 3)] == [2, 2, 2]
+    code, _, err = run("simulate", "nested.py", "-p", "rack.bank.size=4",
+                       "-p", "rack.bank.cell[2].n=1", "-p", "rack.bank.cell[2].fast=true",
+                       "-p", "rack.bank.cell[2].k=0.25", "-p", "rack.spare.fast=false",
+                       "-o", "n.csv")
+    assert code == 0, err
+    res = Result.read(tmp_path / "n.csv")
+    t = res.time
+    assert [len(_cell_states(res, f"rack.bank.cell[{i}]")) for i in (1, 2, 3)] == [4, 1, 4]
+    for cell, k in ((1, 1.0), (3, 3.0)):
+        for i in range(4):
+            np.testing.assert_allclose(res[f"rack.bank.cell[{cell}].x[{i + 1}]"],
+                                       np.exp(-k * (i + 1) * t), rtol=1e-4, atol=1e-7)
+    np.testing.assert_allclose(res["rack.bank.cell[2].x[1]"], np.exp(-2 * 0.25 * t), rtol=1e-4)
+    np.testing.assert_allclose(res["rack.spare.x[2]"], np.exp(-2.0 * t), rtol=1e-4)
+
+
+def test_param_structural_outer_wins_over_what_build_computes(write, run, tmp_path):
+    """build() gives b n = m (Decays) and every cell n = bank.size (Plant): --param for the
+    sub-component's own n wins (Modelica's outer modification), whatever the parent's is."""
+    write("decay.py", DECAY)
+    code, _, err = run("simulate", "decay.py", "-p", "b.n=3", "-o", "b.csv")
+    assert code == 0, err
+    res = Result.read(tmp_path / "b.csv")
+    assert _cell_states(res, "b") == ["b.x[1]", "b.x[2]", "b.x[3]"]          # m = 1
+    write("nested.py", NESTED)
+    code, _, err = run("simulate", "nested.py", "-p", "rack.bank.cell[3].n=1",
+                       "-p", "rack.bank.size=3", "-o", "c.csv")
+    assert code == 0, err
+    res = Result.read(tmp_path / "c.csv")
+    assert [len(_cell_states(res, f"rack.bank.cell[{i}]")) for i in (1, 2, 3)] == [3, 3, 1]
+
+
+@pytest.mark.parametrize("param, fragments", [
+    ("rack.bank.cell[2].nn=3", ["no parameter 'rack.bank.cell[2].nn'",
+                                "did you mean rack.bank.cell[2].n"]),
+    ("rack.bank.cell[4].n=3", ["no parameter 'rack.bank.cell[4].n'",
+                               "did you mean rack.bank.cell[3].n"]),
+    ("rack.bank.cell[2].fast='PID'", ["rack.bank.cell[2].fast='PID'", "is False now",
+                                      "give true or false"]),
+    ("rack.bank.size=2.5", ["rack.bank.size", "give an integer"]),
+    ("rack.bank.cell[2].shape='round'", ["rack.bank.cell[2].shape", "must be one of 'exp', "
+                                         "'flat'", "--param rack.bank.cell[2].shape=VALUE"]),
+])
+def test_param_structural_in_build_errors(param, fragments, write, run, tmp_path):
+    write("nested.py", NESTED)
+    code, _, err = run("simulate", "nested.py", "-p", param)
+    assert_bad_input(code, err, *fragments)
+    assert len(err.strip().split("\n\n")) == 1                 # one paragraph
+    assert not (tmp_path / "Plant.csv").exists()
+
+
+def test_param_structural_of_an_sp7_axis(run, tmp_path, monkeypatch):
+    """SP7: controlUnit (created in build() of SP7) creates the list axis of seven
+    DCPositionAxis in its build(). controllerType='PID' for axis[1] gives its position
+    controller the derivative part (the Derivative block D and its state D.x); axis[2] keeps
+    its PI controller (Dzero, no D); a Real override (Td of axis[1]) in the same command."""
+    compiled, original = [], cli.compile_with_overrides
+
+    def recording(model_cls, overrides):
+        compiled.append(original(model_cls, overrides))
+        return compiled[-1]
+    monkeypatch.setattr(cli, "compile_with_overrides", recording)
+    code, out, err = run("simulate", REPO / "models" / "sp7.py",
+                         "--param", "controlUnit.axis[1].controllerType='PID'",
+                         "--param", "controlUnit.axis[1].Td=0.05",
+                         "--stop-time", "0.05", "-o", "sp7.csv")
+    assert code == 0, err
+    assert "status ok" in out
+    (model,) = compiled
+    pc = "controlUnit.axis[{}].positionController"
+    assert f"{pc.format(1)}.D.x" in model.emitted.x_names
+    assert f"{pc.format(2)}.D.x" not in model.flat.variables
+    assert f"{pc.format(2)}.Dzero.y" in model.flat.variables
+    axes = model.tree.root.controlUnit.axis
+    assert [a.controllerType for a in axes[:3]] == ["PID", "PI", "PI"]
+    assert model.tree.values[f"{pc.format(1)}.D.k"] == pytest.approx(0.05)
+    assert model.tree.values["controlUnit.axis[2].Td"] == pytest.approx(0.1)
+    res = Result.read(tmp_path / "sp7.csv")
+    assert res.time[-1] == pytest.approx(0.05)
 
 
 def test_param_vector_value(write, run, tmp_path):
@@ -526,8 +664,8 @@ def test_two_models_need_model_flag(write, run, tmp_path):
     "malformed_parameter", "parameter_without_value", "variable_as_parameter",
     "invalid_parameter_value", "unknown_solver", "negative_interval", "bad_tolerance",
     "stop_before_start", "unwritable_output", "output_folder", "unknown_output_type",
-    "bad_filter", "bad_modifier", "bad_equation", "cvodes_for_dae", "structural_in_build",
-    "structural_type", "unknown_option"])
+    "bad_filter", "bad_modifier", "bad_equation", "cvodes_for_dae", "structural_type",
+    "unknown_option"])
 def test_bad_input_gives_one_error_and_exit_2(case, write, run, tmp_path):
     write("rc.py", RC)
     write("none.py", NO_MODEL)
@@ -575,8 +713,6 @@ def test_bad_input_gives_one_error_and_exit_2(case, write, run, tmp_path):
                          ["AttributeError", "'y'", "model BadEquation", "build.py:"]),
         "cvodes_for_dae": (["simulate", "dae.py", "--solver", "cvodes"],
                            ["CVODES needs an ODE", "--solver idas"]),
-        "structural_in_build": (["simulate", "decay.py", "-p", "b.n=3"],
-                                ["b.n", "created in build()"]),
         "structural_type": (["simulate", "decay.py", "-p", "a.n=2.5"],
                             ["a.n", "give an integer"]),
         "unknown_option": (["simulate", "rc.py", "--stoptime", "1"], ["--stoptime"]),
