@@ -71,9 +71,9 @@ class EventHandling:
         a = 2 * g0 - 2 * g1 + s0 + s1
         b = -3 * g0 + 3 * g1 - 2 * s0 - s1
         c = s0
-        disc = np.maximum(b * b - 3 * a * c, 0.0)
-        root = np.sqrt(disc)
-        with np.errstate(divide="ignore", invalid="ignore"):
+        # (points past a failure of a diverging frozen mode may hold huge values)
+        with np.errstate(over="ignore", divide="ignore", invalid="ignore"):
+            root = np.sqrt(np.maximum(b * b - 3 * a * c, 0.0))
             u1 = np.where(a != 0, (-b - root) / (3 * a), np.where(b != 0, -c / (2 * b), -1))
             u2 = np.where(a != 0, (-b + root) / (3 * a), -1)
         dip = np.zeros_like(bad)

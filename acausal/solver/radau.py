@@ -90,6 +90,8 @@ import casadi as ca
 import numpy as np
 from scipy.linalg import lapack
 
+from .errors import IntegrationFailure
+
 # --- method constants (RADCOR of radau5.f) ---------------------------------------------
 _SQ6 = math.sqrt(6.0)
 C1 = (4.0 - _SQ6) / 10.0
@@ -294,21 +296,24 @@ class RadauIntegrator:
         """Integrate from (t0, x0, z0) with parameters p; return (X, Z), nx x len(times) and
         nz x len(times), at the output ``times`` (increasing, >= t0; those equal to t0 get
         the consistent initial values).  z0 may be inconsistent (ignored for an ODE).
-        RuntimeError on failure."""
+        On failure IntegrationFailure (a RuntimeError) with the output points reached."""
         times = np.asarray(times, dtype=float).ravel()
         t0 = float(t0)
         if times.size and (np.any(np.diff(times) < 0) or times[0] < t0):
             raise ValueError("RadauIntegrator: output times must be increasing and >= t0")
         nx = self.nx
-        self._p[:] = np.asarray(p, dtype=float).ravel()
-        self._y[:nx] = np.asarray(x0, dtype=float).ravel()
-        if self.nz:
-            self._y[nx:] = self._consistent_z(t0, np.asarray(z0, dtype=float).ravel())
-        out = np.empty((times.size, self.n))
-        k = bisect_right(times.tolist(), t0)
-        out[:k] = self._y
-        if k < times.size:
-            self._run(t0, times, k, out)
+        out = np.full((times.size, self.n), np.nan)
+        try:
+            self._p[:] = np.asarray(p, dtype=float).ravel()
+            self._y[:nx] = np.asarray(x0, dtype=float).ravel()
+            if self.nz:
+                self._y[nx:] = self._consistent_z(t0, np.asarray(z0, dtype=float).ravel())
+            k = bisect_right(times.tolist(), t0)
+            out[:k] = self._y
+            if k < times.size:
+                self._run(t0, times, k, out)
+        except RuntimeError as err:
+            raise IntegrationFailure.from_outputs(str(err), out[:, :nx], out[:, nx:]) from err
         return out[:, :nx].T.copy(), out[:, nx:].T.copy()
 
     def _consistent_z(self, t0, z):

@@ -22,7 +22,7 @@ import numpy as np
 from ..lang.component import ModelError
 from ..lang.expressions import HOMOTOPY_LAMBDA, _INITIAL, time as TIME
 from ..result import Result
-from .errors import SimulationError
+from .errors import IntegrationFailure, SimulationError
 from .events import MAX_EVENT_ITERATIONS, EventHandling
 from .initialize import Initializer
 from .output import ResultAssembly, Rows, merge_parts
@@ -253,15 +253,21 @@ class Simulator(EventHandling, TimeTables, ResultAssembly):
         results; column-major (nx x n) = C-ordered (n x nx))."""
         buf, run = F.buffer()
         x0, z0, pd = (np.ascontiguousarray(v, dtype=float) for v in (x, z, pd))
-        X, Z = np.empty((n, self.nx)), np.empty((n, self.nz))
+        X, Z = np.full((n, self.nx), np.nan), np.full((n, self.nz), np.nan)
         for name, v in (("x0", x0), ("z0", z0), ("p", pd)):
             if v.size:
                 buf.set_arg(F.index_in(name), memoryview(v))
         buf.set_res(F.index_out("xf"), memoryview(X))
         if self.nz:
             buf.set_res(F.index_out("zf"), memoryview(Z))
-        run()
+        try:
+            run()
+        except RuntimeError as err:     # SUNDIALS wrote the output points it reached
+            raise IntegrationFailure.from_outputs(str(err), X, Z) from err
         return X.T, Z.T
+
+    #: integrator steps per call at the most (then the run fails with the result kept)
+    MAX_STEPS = 100000
 
     def _radau(self, tol):
         """The Radau IIA integrator of the integrated DAE at relative tolerance tol (built
@@ -272,7 +278,7 @@ class Simulator(EventHandling, TimeTables, ResultAssembly):
             atol = self._absolute_tolerances(tol)
             cache[key] = (self.dae_integrated, RadauIntegrator(
                 self.dae_integrated, tol, tol * 1e-2 if atol is None else atol,
-                max_steps=getattr(self, "_max_steps", 100000)))
+                max_steps=self.MAX_STEPS))
         return cache[key][1]
 
     #: absolute tolerance (times the nominal value where there is one) of the accelerations
@@ -331,7 +337,7 @@ class Simulator(EventHandling, TimeTables, ResultAssembly):
 
     def _integrator_options(self, opts):
         o = {"reltol": opts.tolerance, "abstol": opts.tolerance * 1e-2,
-             "max_num_steps": getattr(self, "_max_steps", 100000), "print_stats": False,
+             "max_num_steps": self.MAX_STEPS, "print_stats": False,
              "show_eval_warnings": False}
         atol = self._absolute_tolerances(opts.tolerance)
         if atol is not None and opts.solver == "idas":
@@ -626,33 +632,19 @@ class Simulator(EventHandling, TimeTables, ResultAssembly):
 
     def _integrate_safely(self, t, x, z, p, d, chunk, opts):
         """(X, Z, failure): the chunk integrated, or, when the solver fails, the output
-        points it can reach (found by bisection) and the failure message. The caller looks
-        for events in those points first: integrating with frozen conditions past a
-        crossing can itself make the solver fail (a mode whose dynamics diverge)."""
+        points it reached and the failure message. The caller looks for events in those
+        points first: integrating with frozen conditions past a crossing can itself make
+        the solver fail (a mode whose dynamics diverge)."""
         try:
             X, Z = self.integrate(t, x, z, p, d, chunk, opts)
             return X, Z, None
-        except RuntimeError as err:
+        except IntegrationFailure as err:
             first = str(err).strip().splitlines()[-1][:300]
-        lo, hi = 0, len(chunk)
-        t_ok, x_ok, z_ok = t, x, z
-        Xs, Zs = [np.zeros((self.nx, 0))], [np.zeros((self.nz, 0))]
-        self._max_steps = 20000     # the retries only need to reach the failure point
-        try:
-            while hi - lo > 1:
-                mid = (lo + hi) // 2
-                try:
-                    X, Z = self.integrate(t_ok, x_ok, z_ok, p, d, chunk[lo:mid], opts)
-                except RuntimeError:
-                    hi = mid
-                    continue
-                Xs.append(X), Zs.append(Z)
-                t_ok, x_ok, z_ok = chunk[mid - 1], X[:, -1], Z[:, -1]
-                lo = mid
-        finally:
-            del self._max_steps
-        return np.hstack(Xs), np.hstack(Zs), self._failure_message(t_ok, x_ok, z_ok, p, d,
-                                                                   chunk[lo], first)
+            X, Z = err.X, err.Z
+        k = X.shape[1]
+        t_ok, x_ok, z_ok = (chunk[k - 1], X[:, -1], Z[:, -1]) if k else (t, x, z)
+        return X, Z, self._failure_message(t_ok, x_ok, z_ok, p, d,
+                                           chunk[min(k, len(chunk) - 1)], first)
 
     def _failure_message(self, t, x, z, p, d, t_fail, detail):
         lines = [f"the solver failed between t = {t:.10g} and t = {t_fail:.10g}: {detail}"]
