@@ -121,3 +121,13 @@ def ball_impacts(stop_time, h0=BALL_H0, g=BALL_G, e=BALL_E, max_count=50):
 
 MODELS = {m.__name__: m for m in (RCCircuit, CapacitorLoop, CartesianPendulum,
                                    MinimalPendulum, BouncingBall)}
+
+
+# --- finite-time blow-up -------------------------------------------------------------------
+class BlowUp(Model):
+    """x' = x^2, x(0) = 1: x = 1/(1 - t) blows up at t = 1."""
+    experiment = Experiment(stop_time=1.5, interval=0.01)
+    x = Variable(start=1.0, fixed=True)
+
+    def equations(self):
+        return [der(self.x) == self.x ** 2]

@@ -11,14 +11,14 @@ import casadi as ca
 import numpy as np
 import pytest
 
-from acausal import (Component, Experiment, Model, ModelError, ParameterError, Variable,
-                     connect, der, time)
+from acausal import (Component, Model, ModelError, ParameterError, Variable, connect,
+                     time)
 from acausal.compiler.pipeline import compile_model
 from acausal.compiler.structure import StructuralError
 from acausal.simulate import SimulationError, simulate
 
 from .components import ConstantVoltage, Ground, Pin, Resistor, SignalVoltage
-from .models import RCCircuit, rc_reference
+from .models import BlowUp, RCCircuit, rc_reference
 
 
 # --- over-determined ------------------------------------------------------------------------
@@ -227,15 +227,6 @@ def test_unknown_parameter_override_suggests_names(rc):
 
 
 # --- a failing simulation ---------------------------------------------------------------------
-class BlowUp(Model):
-    """x' = x^2, x(0) = 1: x = 1/(1 - t) blows up at t = 1."""
-    experiment = Experiment(stop_time=1.5, interval=0.01)
-    x = Variable(start=1.0, fixed=True)
-
-    def equations(self):
-        return [der(self.x) == self.x ** 2]
-
-
 @contextlib.contextmanager
 def captured_output():
     """Capture what a run prints: SUNDIALS writes to file descriptors 1 and 2 directly,

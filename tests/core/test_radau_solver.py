@@ -9,7 +9,7 @@ from acausal.compiler.pipeline import compile_model
 from acausal.lang.component import ModelError
 from acausal.simulate import SimulationError, simulate
 
-from .models import (BALL_E, PEND_L, PEND_TH0, BouncingBall,
+from .models import (BALL_E, PEND_L, BlowUp, PEND_TH0, BouncingBall,
                      CartesianPendulum, MinimalPendulum, RCCircuit, ball_impacts,
                      rc_reference)
 
@@ -63,15 +63,6 @@ def test_time_event_exact():
     np.testing.assert_allclose(res["x"], 2 * np.maximum(res.time - 0.5, 0), rtol=0,
                                atol=1e-10)
     assert any(abs(t - 0.5) < 1e-14 and kind == "time event" for t, kind in res.events)
-
-
-class BlowUp(Model):
-    """x' = x^2, x(0) = 1: x = 1/(1 - t), infinite at t = 1."""
-    experiment = Experiment(stop_time=2.0, interval=0.01, tolerance=1e-8)
-    x = Variable(start=1.0, fixed=True)
-
-    def equations(self):
-        return [der(self.x) == self.x ** 2]
 
 
 def test_failure_keeps_the_result_up_to_it():
