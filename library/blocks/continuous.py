@@ -24,6 +24,20 @@ EPS = float(np.finfo(float).eps)      # Modelica.Constants.eps
 SMALL = 1e-60                         # Modelica.Constants.small
 
 
+def _init_equations(block, states, initial_output=None):
+    """The initial equations that block.initType (Types.Init) selects for the block's states
+    [(x, x_start), ...]: SteadyState der(x) = 0, InitialState x = x_start, InitialOutput the
+    equations initial_output() (None: the same as InitialState), NoInit none."""
+    t = block.initType
+    if t == "SteadyState":
+        return [der(x) == 0 for x, _ in states]
+    if t == "InitialOutput" and initial_output is not None:
+        return initial_output()
+    if t in ("InitialState", "InitialOutput"):
+        return [x == x_start for x, x_start in states]
+    return []
+
+
 def _positive(component, value, name, why=""):
     v = value(name)
     if not v > 0:
@@ -58,11 +72,7 @@ class Integrator(SISO):
         return self.set if self.use_reset and self.use_set else self.y_start
 
     def initial_equations(self):
-        if self.initType == "SteadyState":
-            return [der(self.y) == 0]
-        if self.initType in ("InitialState", "InitialOutput"):
-            return [self.y == self.y_start]
-        return []
+        return _init_equations(self, [(self.y, self.y_start)])
 
     def equations(self):
         eqs = [der(self.y) == self.k * self.u]
@@ -142,14 +152,8 @@ class Derivative(SISO):
         return noEvent(ca.fabs(self.k) < EPS)
 
     def initial_equations(self):
-        t = self.initType
-        if t == "SteadyState":
-            return [der(self.x) == 0]
-        if t == "InitialState":
-            return [self.x == self.x_start]
-        if t == "InitialOutput":
-            return [if_else(self._zero_gain(), self.x - self.u, self.y - self.y_start) == 0]
-        return []
+        return _init_equations(self, [(self.x, self.x_start)], lambda: [
+            if_else(self._zero_gain(), self.x - self.u, self.y - self.y_start) == 0])
 
     def equations(self):
         zg = self._zero_gain()
@@ -177,11 +181,7 @@ class FirstOrder(SISO):
         _positive(self, value, "T", " (the time constant divides der(y) = (k*u - y)/T)")
 
     def initial_equations(self):
-        if self.initType == "SteadyState":
-            return [der(self.y) == 0]
-        if self.initType in ("InitialState", "InitialOutput"):
-            return [self.y == self.y_start]
-        return []
+        return _init_equations(self, [(self.y, self.y_start)])
 
     def equations(self):
         return [der(self.y) == (self.k * self.u - self.y) / self.T]
@@ -210,11 +210,7 @@ class SecondOrder(SISO):
         set_default_start(self, "yd", self.yd_start)
 
     def initial_equations(self):
-        if self.initType == "SteadyState":
-            return [der(self.y) == 0, der(self.yd) == 0]
-        if self.initType in ("InitialState", "InitialOutput"):
-            return [self.y == self.y_start, self.yd == self.yd_start]
-        return []
+        return _init_equations(self, [(self.y, self.y_start), (self.yd, self.yd_start)])
 
     def equations(self):
         return [der(self.y) == self.yd,
@@ -241,14 +237,7 @@ class PI(SISO):
         set_default_start(self, "x", self.x_start)
 
     def initial_equations(self):
-        t = self.initType
-        if t == "SteadyState":
-            return [der(self.x) == 0]
-        if t == "InitialState":
-            return [self.x == self.x_start]
-        if t == "InitialOutput":
-            return [self.y == self.y_start]
-        return []
+        return _init_equations(self, [(self.x, self.x_start)], lambda: [self.y == self.y_start])
 
     def equations(self):
         return [der(self.x) == self.u / self.T, self.y == self.k * (self.x + self.u)]
@@ -568,23 +557,19 @@ class StateSpace(MIMO):
         self.x = Variable(shape=nx, description="State vector")
         set_default_start(self, "x", self.x_start)
 
-    def initial_equations(self):
-        t = self.initType
+    def _least_squares_start(self):
+        """InitialOutput: minimise |A*x + B*u| subject to C*x = y_start - D*u (KKT system)."""
         A, B, C, D = self.A, self.B, self.C, self.D
-        if t == "SteadyState":
-            return [der(self.x) == 0]
-        if t == "InitialState":
-            return [self.x == self.x_start]
-        if t == "InitialOutput":
-            # minimise |A*x + B*u| subject to C*x = y_start - D*u (KKT system)
-            nx, ny = self.nx, self.nout
-            K = ca.vertcat(ca.horzcat(ca.mtimes(A.T, A), C.T),
-                           ca.horzcat(C, ca.SX.zeros(ny, ny)))
-            rhs = ca.vertcat(-ca.mtimes(A.T, ca.mtimes(B, self.u)),
-                             self.y_start - ca.mtimes(D, self.u))
-            sol = ca.solve(K, rhs)
-            return [self.x == sol[:nx]]
-        return []
+        nx, ny = self.nx, self.nout
+        K = ca.vertcat(ca.horzcat(ca.mtimes(A.T, A), C.T),
+                       ca.horzcat(C, ca.SX.zeros(ny, ny)))
+        rhs = ca.vertcat(-ca.mtimes(A.T, ca.mtimes(B, self.u)),
+                         self.y_start - ca.mtimes(D, self.u))
+        sol = ca.solve(K, rhs)
+        return [self.x == sol[:nx]]
+
+    def initial_equations(self):
+        return _init_equations(self, [(self.x, self.x_start)], self._least_squares_start)
 
     def equations(self):
         return [der(self.x) == ca.mtimes(self.A, self.x) + ca.mtimes(self.B, self.u),

@@ -28,6 +28,7 @@ from acausal.library.mechanics.rotational import (AccSensor, Accelerate, AngleSe
                                                   SpeedSensor, Spring, SpringDamper, Torque,
                                                   TorqueSensor, TorqueStep)
 from acausal.simulate import simulate
+from parameter_checks import Misconfigured, assert_names_the_component
 
 
 @contextlib.contextmanager
@@ -408,16 +409,6 @@ def test_prescribed_motion_sources():
 
 
 # --- parameter checks -------------------------------------------------------------------------
-class Misconfigured(Model):
-    def __init__(self, **mods):
-        super().__init__()
-        object.__setattr__(self, "_mods", mods)
-
-    def build(self):
-        for name, (cls, kw) in self._mods.items():
-            setattr(self, name, cls(**kw))
-
-
 @pytest.mark.parametrize("name, cls, kw, parameter", [
     ("motor", Inertia, dict(J=-1.0), "motor.J"),
     ("spring", Spring, dict(c=-5.0), "spring.c"),
@@ -431,10 +422,7 @@ class Misconfigured(Model):
     ("bearing", BearingFriction, dict(tau_pos=[0, 1, 2]), "bearing.tau_pos"),
 ])
 def test_invalid_parameters_name_the_component(name, cls, kw, parameter):
-    with pytest.raises(ParameterError) as err:
-        simulate(Misconfigured(**{name: (cls, kw)}))
-    assert err.value.parameter == parameter
-    assert f"'{name}'" in str(err.value) and cls.__name__ in str(err.value)
+    assert_names_the_component(name, cls, kw, parameter)
 
 
 def test_invalid_parameter_given_at_simulation_time():

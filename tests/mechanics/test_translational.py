@@ -20,6 +20,7 @@ from acausal.library.mechanics.translational import (Accelerate, ConstantForce, 
                                                      RelPositionSensor, RelSpeedSensor, Rod,
                                                      Speed, SpeedSensor, Spring, SpringDamper)
 from acausal.simulate import simulate
+from parameter_checks import Misconfigured, assert_names_the_component
 
 
 class PushedMass(Model):
@@ -247,16 +248,6 @@ def test_prescribed_motion_sources():
 
 
 # --- parameter checks -------------------------------------------------------------------------
-class Misconfigured(Model):
-    def __init__(self, **mods):
-        super().__init__()
-        object.__setattr__(self, "_mods", mods)
-
-    def build(self):
-        for name, (cls, kw) in self._mods.items():
-            setattr(self, name, cls(**kw))
-
-
 @pytest.mark.parametrize("name, cls, kw, parameter", [
     ("slider", Mass, dict(m=-1.0), "slider.m"),
     ("spring", Spring, dict(c=-1.0), "spring.c"),
@@ -264,10 +255,7 @@ class Misconfigured(Model):
     ("springDamper", SpringDamper, dict(c=-1.0), "springDamper.c"),
 ])
 def test_invalid_parameters_name_the_component(name, cls, kw, parameter):
-    with pytest.raises(ParameterError) as err:
-        simulate(Misconfigured(**{name: (cls, kw)}))
-    assert err.value.parameter == parameter
-    assert f"'{name}'" in str(err.value) and cls.__name__ in str(err.value)
+    assert_names_the_component(name, cls, kw, parameter)
 
 
 def test_invalid_parameter_given_at_simulation_time():

@@ -14,7 +14,7 @@ from acausal import Component, Parameter, ParameterError, Variable, der, smooth
 from acausal.library.mechanics.rotational.interfaces import Flange_b, Support
 
 from .interfaces import (EPS, ConditionalHeatPort, NegativePin, OnePort, Pin, PositivePin,
-                         TwoPort)
+                         TwoPort, _OpAmpWithSupply)
 
 
 def _temperature_factor(component, value, coefficient="alpha"):
@@ -25,6 +25,14 @@ def _temperature_factor(component, value, coefficient="alpha"):
                              f"1 + alpha*(T - T_ref) = {factor:g} with T = {value('T'):g} K "
                              f"and T_ref = {value('T_ref'):g} K must be positive "
                              f"(temperature outside scope of model)", value(coefficient))
+
+
+def _check_linear(component, value, name, hint):
+    """The coefficient `name` (R or G) must not be zero (hint: why, and what to use instead);
+    1 + alpha*(T - T_ref) must be positive."""
+    if value(name) == 0:
+        raise ParameterError(component, name, f"must not be zero: {hint}", value(name))
+    _temperature_factor(component, value)
 
 
 def _positive(component, value, name, why):
@@ -60,11 +68,8 @@ class Resistor(OnePort, ConditionalHeatPort):
     T_default = "T_ref"
 
     def validate(self, value):
-        if value("R") == 0:
-            raise ParameterError(self, "R", "must not be zero: the current may be computed as "
-                                            "i = v/R_actual; use Ideal.Short for a short "
-                                            "circuit", value("R"))
-        _temperature_factor(self, value)
+        _check_linear(self, value, "R", "the current may be computed as i = v/R_actual; use "
+                                        "Ideal.Short for a short circuit")
 
     def equations(self):
         return super().equations() + [
@@ -91,11 +96,8 @@ class Conductor(OnePort, ConditionalHeatPort):
     T_default = "T_ref"
 
     def validate(self, value):
-        if value("G") == 0:
-            raise ParameterError(self, "G", "must not be zero: the voltage may be computed as "
-                                            "v = i/G_actual; use Ideal.Idle for an open "
-                                            "circuit", value("G"))
-        _temperature_factor(self, value)
+        _check_linear(self, value, "G", "the voltage may be computed as v = i/G_actual; use "
+                                        "Ideal.Idle for an open circuit")
 
     def equations(self):
         return super().equations() + [
@@ -183,7 +185,7 @@ class EMF(RotationalEMF):
     identical equations."""
 
 
-class OpAmp(Component):
+class OpAmp(_OpAmpWithSupply):
     """Simple non-ideal OpAmp with smooth output limitation between the supply pins.
 
     in_p.i = in_n.i = VMax.i = VMin.i = 0;  vin = in_p.v - in_n.v [V];
@@ -193,19 +195,11 @@ class OpAmp(Component):
     no events). The output pin supplies whatever current the circuit draws.
     """
     Slope = Parameter(10000.0, description="Slope of the out.v/vin characteristic at vin=0")
-    in_p = PositivePin()
-    in_n = NegativePin()
-    out = PositivePin()
-    VMax = PositivePin()
-    VMin = NegativePin()
-    vin = Variable(unit="V", description="Input voltage")
     f = Variable(unit="1/V", description="Auxiliary variable")
     absSlope = Variable(description="Absolute value of Slope")
 
     def equations(self):
         return super().equations() + [
-            self.in_p.i == 0, self.in_n.i == 0, self.VMax.i == 0, self.VMin.i == 0,
-            self.vin == self.in_p.v - self.in_n.v,
             self.f == 2 / (self.VMax.v - self.VMin.v),
             self.absSlope == ca.fabs(self.Slope),
             self.out.v == (self.VMax.v + self.VMin.v) / 2 + self.absSlope * self.vin / (

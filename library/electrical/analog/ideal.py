@@ -13,7 +13,7 @@ from acausal import (BooleanInput, Component, Parameter, ParameterError, Variabl
                      logical_and, logical_not, logical_or, pre, smooth)
 
 from .interfaces import (IdealSemiconductor, IdealSwitch, NegativePin, OnePort, Pin,
-                         PositivePin, TwoPort)
+                         PositivePin, TwoPort, _OpAmpWithSupply)
 
 
 class IdealDiode(IdealSemiconductor):
@@ -131,7 +131,7 @@ class IdealOpAmp3Pin(Component):
         return [self.in_p.v == self.in_n.v, self.in_p.i == 0, self.in_n.i == 0]
 
 
-class IdealOpAmpLimited(Component):
+class IdealOpAmpLimited(_OpAmpWithSupply):
     """Ideal operational amplifier whose output is limited by the supply pins VMax, VMin.
 
     in_p.i = in_n.i = VMax.i = VMin.i = 0;  vin = in_p.v - in_n.v [V];
@@ -139,24 +139,17 @@ class IdealOpAmpLimited(Component):
     out.v = VMin.v if s < -1, VMax.v if s > 1, else (VMax.v - VMin.v)*s/2 + (VMax.v +
     VMin.v)/2  (s [1] the position on the characteristic; smooth(0, ..): no events).
     """
-    in_p = PositivePin()
-    in_n = NegativePin()
-    out = PositivePin()
-    VMax = PositivePin()
-    VMin = NegativePin()
-    vin = Variable(unit="V", description="Input voltage")
     s = Variable(0.0, unit="1", description="Auxiliary variable")
 
     def equations(self):
         s = self.s
-        return [self.in_p.i == 0, self.in_n.i == 0, self.VMax.i == 0, self.VMin.i == 0,
-                self.vin == self.in_p.v - self.in_n.v,
-                self.in_p.v - self.in_n.v == smooth(0, ca.if_else(
-                    s < -1, s + 1, ca.if_else(s > 1, s - 1, 0))),
-                self.out.v == smooth(0, ca.if_else(
-                    s < -1, self.VMin.v, ca.if_else(
-                        s > 1, self.VMax.v,
-                        (self.VMax.v - self.VMin.v) * s / 2 + (self.VMax.v + self.VMin.v) / 2)))]
+        return super().equations() + [
+            self.in_p.v - self.in_n.v == smooth(0, ca.if_else(
+                s < -1, s + 1, ca.if_else(s > 1, s - 1, 0))),
+            self.out.v == smooth(0, ca.if_else(
+                s < -1, self.VMin.v, ca.if_else(
+                    s > 1, self.VMax.v,
+                    (self.VMax.v - self.VMin.v) * s / 2 + (self.VMax.v + self.VMin.v) / 2)))]
 
 
 class IdealTransformer(TwoPort):

@@ -80,6 +80,23 @@ class TwoPort(FourPin):
         return super().equations() + [0 == self.p1.i + self.n1.i, 0 == self.p2.i + self.n2.i]
 
 
+class _OpAmpWithSupply(Component):
+    """The pins of an OpAmp limited by its supply (Basic.OpAmp, Ideal.IdealOpAmpLimited):
+    inputs in_p, in_n, output out, supply VMax, VMin; in_p.i = in_n.i = VMax.i = VMin.i = 0
+    and the input voltage vin = in_p.v - in_n.v [V]."""
+    in_p = PositivePin()
+    in_n = NegativePin()
+    out = PositivePin()
+    VMax = PositivePin()
+    VMin = NegativePin()
+    vin = Variable(unit="V", description="Input voltage")
+
+    def equations(self):
+        return super().equations() + [
+            self.in_p.i == 0, self.in_n.i == 0, self.VMax.i == 0, self.VMin.i == 0,
+            self.vin == self.in_p.v - self.in_n.v]
+
+
 class ConditionalHeatPort(Component):
     """The loss power and temperature of a component whose heat port is disabled.
 
@@ -111,7 +128,20 @@ class ConditionalHeatPort(Component):
         return super().equations() + [self.T_heatPort == self.T]
 
 
-class VoltageSource(OnePort):
+class _SignalSourceOnePort(OnePort):
+    """A one-port driven by a signal source block ``signalSource``, built by the subclass in
+    ``signal_source()`` (as MSL's replaceable signalSource); VoltageSource and CurrentSource
+    state the quantity it drives."""
+
+    def signal_source(self):  # pragma: no cover - abstract
+        raise NotImplementedError
+
+    def build(self):
+        super().build()
+        self.signalSource = self.signal_source()
+
+
+class VoltageSource(_SignalSourceOnePort):
     """A voltage source driven by a signal source block: v = signalSource.y [V].
 
     offset [V] and startTime [s] are passed to the block ``signalSource`` (built by the
@@ -120,31 +150,17 @@ class VoltageSource(OnePort):
     offset = Parameter(0.0, unit="V", description="Voltage offset")
     startTime = Parameter(0.0, unit="s", description="Time offset")
 
-    def signal_source(self):  # pragma: no cover - abstract
-        raise NotImplementedError
-
-    def build(self):
-        super().build()
-        self.signalSource = self.signal_source()
-
     def equations(self):
         return super().equations() + [self.v == self.signalSource.y]
 
 
-class CurrentSource(OnePort):
+class CurrentSource(_SignalSourceOnePort):
     """A current source driven by a signal source block: i = signalSource.y [A].
 
     offset [A] and startTime [s] are passed to the block ``signalSource``.
     """
     offset = Parameter(0.0, unit="A", description="Current offset")
     startTime = Parameter(0.0, unit="s", description="Time offset")
-
-    def signal_source(self):  # pragma: no cover - abstract
-        raise NotImplementedError
-
-    def build(self):
-        super().build()
-        self.signalSource = self.signal_source()
 
     def equations(self):
         return super().equations() + [self.i == self.signalSource.y]

@@ -21,8 +21,8 @@ from acausal import (Assert, Parameter, ParameterError, RealInput, Variable, con
 from acausal.library.mechanics import translational
 
 from . import frames
-from .interfaces import (Frame_resolve, PartialOneFrame_b, PartialTwoFrames, cardinality,
-                         frame_equations)
+from .interfaces import (ConditionalFrameResolve, PartialOneFrame_b, PartialTwoFrames,
+                         cardinality, frame_equations)
 from .parts import _visual
 
 RESOLVE_IN_FRAME_A = ("world", "frame_a", "frame_resolve")
@@ -30,18 +30,7 @@ RESOLVE_IN_FRAME_B = ("world", "frame_b", "frame_resolve")
 RESOLVE_IN_FRAME_AB = ("world", "frame_a", "frame_b", "frame_resolve")
 
 
-def _resolve_frame(component, choices):
-    if component.resolveInFrame == "frame_resolve":
-        component.frame_resolve = Frame_resolve()
-
-
-def _resolve_zero(component):
-    if component.resolveInFrame == "frame_resolve":
-        return [component.frame_resolve.f == 0, component.frame_resolve.t == 0]
-    return []
-
-
-class _WorldLoad(PartialOneFrame_b):
+class _WorldLoad(ConditionalFrameResolve, PartialOneFrame_b):
     """Base of WorldForce/WorldTorque/WorldForceAndTorque: input vectors resolved in
     resolveInFrame (world (default), frame_b or frame_resolve) and applied at frame_b."""
     resolveInFrame = Parameter("world", choices=RESOLVE_IN_FRAME_B,
@@ -49,10 +38,6 @@ class _WorldLoad(PartialOneFrame_b):
                                            "(world, frame_b, or frame_resolve)")
     animation = Parameter(True, description="= true, if animation shall be enabled")
     specularCoefficient = _visual(None)
-
-    def build(self):
-        super().build()
-        _resolve_frame(self, RESOLVE_IN_FRAME_B)
 
     def _vector(self, v):
         """-(v resolved in frame_b): the cut force/torque of frame_b for an input v."""
@@ -76,8 +61,8 @@ class WorldForce(_WorldLoad):
                                                      "in frame defined by resolveInFrame")
 
     def equations(self):
-        return super().equations() + _resolve_zero(self) + [
-            self.frame_b.f == self._vector(self.force), self.frame_b.t == 0]
+        return super().equations() + [self.frame_b.f == self._vector(self.force),
+                                      self.frame_b.t == 0]
 
 
 class WorldTorque(_WorldLoad):
@@ -91,8 +76,8 @@ class WorldTorque(_WorldLoad):
                                                         "resolveInFrame")
 
     def equations(self):
-        return super().equations() + _resolve_zero(self) + [
-            self.frame_b.t == self._vector(self.torque), self.frame_b.f == 0]
+        return super().equations() + [self.frame_b.t == self._vector(self.torque),
+                                      self.frame_b.f == 0]
 
 
 class WorldForceAndTorque(_WorldLoad):
@@ -104,29 +89,22 @@ class WorldForceAndTorque(_WorldLoad):
     torqueDiameter = _visual(None)
     forceColor = _visual((0, 128, 0))
     torqueColor = _visual((0, 128, 0))
-    force = RealInput(shape=3, unit="N", description="x-, y-, z-coordinates of force resolved "
-                                                     "in frame defined by resolveInFrame")
-    torque = RealInput(shape=3, unit="N.m", description="x-, y-, z-coordinates of torque "
-                                                        "resolved in frame defined by "
-                                                        "resolveInFrame")
+    force = WorldForce.force
+    torque = WorldTorque.torque
 
     def equations(self):
-        return super().equations() + _resolve_zero(self) + [
+        return super().equations() + [
             self.frame_b.f == self._vector(self.force),
             self.frame_b.t == self._vector(self.torque)]
 
 
-class _ForceBetweenFrames(PartialTwoFrames):
+class _ForceBetweenFrames(ConditionalFrameResolve, PartialTwoFrames):
     """Force/torque between frame_a and frame_b defined by input vectors (ResolveInFrameAB,
     default frame_b)."""
     resolveInFrame = Parameter("frame_b", choices=RESOLVE_IN_FRAME_AB,
                                description="Frame in which input force/torque is resolved")
     animation = Parameter(True, description="= true, if animation shall be enabled")
     specularCoefficient = _visual(None)
-
-    def build(self):
-        super().build()
-        _resolve_frame(self, RESOLVE_IN_FRAME_AB)
 
     def _in_world(self, v):
         """-(input vector resolved in the world frame) and the frame_b value."""
@@ -153,8 +131,7 @@ class Force(_ForceBetweenFrames):
     connectionLineDiameter = _visual(None)
     forceColor = _visual((0, 128, 0))
     connectionLineColor = _visual((155, 155, 155))
-    force = RealInput(shape=3, unit="N", description="x-, y-, z-coordinates of force resolved "
-                                                     "in frame defined by resolveInFrame")
+    force = WorldForce.force
     r_0 = Variable(shape=3, unit="m", description="Position vector from origin of frame_a to "
                                                   "origin of frame_b resolved in world frame")
     f_b_0 = Variable(shape=3, unit="N", description="frame_b.f resolved in world frame")
@@ -162,7 +139,7 @@ class Force(_ForceBetweenFrames):
     def equations(self):
         fa, fb = self.frame_a, self.frame_b
         f0, fbv = self._in_world(self.force)
-        return super().equations() + _resolve_zero(self) + [
+        return super().equations() + [
             self.f_b_0 == f0, fb.f == fbv, fb.t == 0,
             self.r_0 == fb.r_0 - fa.r_0,
             0 == fa.f + frames.resolve2(fa.R, self.f_b_0),
@@ -178,17 +155,14 @@ class Torque(_ForceBetweenFrames):
     connectionLineDiameter = _visual(None)
     torqueColor = _visual((0, 128, 0))
     connectionLineColor = _visual((155, 155, 155))
-    torque = RealInput(shape=3, unit="N.m", description="x-, y-, z-coordinates of torque "
-                                                        "resolved in frame defined by "
-                                                        "resolveInFrame")
-    r_0 = Variable(shape=3, unit="m", description="Position vector from origin of frame_a to "
-                                                  "origin of frame_b resolved in world frame")
+    torque = WorldTorque.torque
+    r_0 = Force.r_0
     t_b_0 = Variable(shape=3, unit="N.m", description="frame_b.t resolved in world frame")
 
     def equations(self):
         fa, fb = self.frame_a, self.frame_b
         t0, tbv = self._in_world(self.torque)
-        return super().equations() + _resolve_zero(self) + [
+        return super().equations() + [
             self.r_0 == fb.r_0 - fa.r_0, fa.f == 0, fb.f == 0,
             self.t_b_0 == t0, fb.t == tbv,
             0 == fa.t + frames.resolve2(fa.R, self.t_b_0)]
@@ -205,21 +179,17 @@ class ForceAndTorque(_ForceBetweenFrames):
     forceColor = _visual((0, 128, 0))
     torqueColor = _visual((0, 128, 0))
     connectionLineColor = _visual((155, 155, 155))
-    force = RealInput(shape=3, unit="N", description="x-, y-, z-coordinates of force resolved "
-                                                     "in frame defined by resolveInFrame")
-    torque = RealInput(shape=3, unit="N.m", description="x-, y-, z-coordinates of torque "
-                                                        "resolved in frame defined by "
-                                                        "resolveInFrame")
-    r_0 = Variable(shape=3, unit="m", description="Position vector from origin of frame_a to "
-                                                  "origin of frame_b resolved in world frame")
-    f_b_0 = Variable(shape=3, unit="N", description="frame_b.f resolved in world frame")
-    t_b_0 = Variable(shape=3, unit="N.m", description="frame_b.t resolved in world frame")
+    force = Force.force
+    torque = Torque.torque
+    r_0 = Force.r_0
+    f_b_0 = Force.f_b_0
+    t_b_0 = Torque.t_b_0
 
     def equations(self):
         fa, fb = self.frame_a, self.frame_b
         f0, fbv = self._in_world(self.force)
         t0, tbv = self._in_world(self.torque)
-        return super().equations() + _resolve_zero(self) + [
+        return super().equations() + [
             self.f_b_0 == f0, fb.f == fbv, self.t_b_0 == t0, fb.t == tbv,
             self.r_0 == fb.r_0 - fa.r_0,
             0 == fa.f + frames.resolve2(fa.R, self.f_b_0),
@@ -399,32 +369,16 @@ class Spring(PartialTwoFrames):
     specularCoefficient = _visual(None)
     massDiameter = _visual(None)
     massColor = _visual((0, 128, 255))
-    s_small = Parameter(1e-10, unit="m", min=0,
-                        description="Prevent zero-division if distance between frame_a and "
-                                    "frame_b is zero")
-    fixedRotationAtFrame_a = Parameter(False, description="= true, if rotation frame_a.R is "
-                                                          "fixed (to directly connect line "
-                                                          "forces)")
-    fixedRotationAtFrame_b = Parameter(False, description="= true, if rotation frame_b.R is "
-                                                          "fixed (to directly connect line "
-                                                          "forces)")
-    r_rel_a = Variable(shape=3, unit="m", description="Position vector from origin of frame_a "
-                                                      "to origin of frame_b, resolved in "
-                                                      "frame_a")
-    e_a = Variable(shape=3, unit="1", description="Unit vector on the line connecting the "
-                                                  "origin of frame_a with the origin of "
-                                                  "frame_b resolved in frame_a")
-    f = Variable(unit="N", description="Line force acting on frame_a and on frame_b (positive, "
-                                       "if acting on frame_b and directed from frame_a to "
-                                       "frame_b)")
-    length = Variable(unit="m", description="Distance between the origin of frame_a and the "
-                                            "origin of frame_b")
-    s = Variable(unit="m", description="(Guarded) distance between the origin of frame_a and "
-                                       "the origin of frame_b (>= s_small))")
-    r_rel_0 = Variable(shape=3, unit="m", description="Position vector from frame_a to frame_b "
-                                                      "resolved in world frame")
-    e_rel_0 = Variable(shape=3, unit="1", description="Unit vector in direction from frame_a "
-                                                      "to frame_b, resolved in world frame")
+    s_small = LineForceBase.s_small
+    fixedRotationAtFrame_a = LineForceBase.fixedRotationAtFrame_a
+    fixedRotationAtFrame_b = LineForceBase.fixedRotationAtFrame_b
+    r_rel_a = PartialLineForce.r_rel_a
+    e_a = PartialLineForce.e_a
+    f = PartialLineForce.f
+    length = LineForceBase.length
+    s = LineForceBase.s
+    r_rel_0 = LineForceBase.r_rel_0
+    e_rel_0 = LineForceBase.e_rel_0
 
     def build(self):
         super().build()

@@ -60,6 +60,22 @@ class Frame_resolve(Frame):
     torque are zero."""
 
 
+class ConditionalFrameResolve:
+    """Mixin of the forces and sensors with a structural parameter resolveInFrame: for
+    "frame_resolve" the connector ``frame_resolve`` exists, and it takes no force and no
+    torque (frame_resolve.f = 0, frame_resolve.t = 0); for other values it is absent."""
+
+    def build(self):
+        super().build()
+        if self.resolveInFrame == "frame_resolve":
+            self.frame_resolve = Frame_resolve()
+
+    def equations(self):
+        if self.resolveInFrame != "frame_resolve":
+            return super().equations()
+        return super().equations() + [self.frame_resolve.f == 0, self.frame_resolve.t == 0]
+
+
 # --- Types.Axis ------------------------------------------------------------------------------
 def AxisParameter(default, description: str = "") -> Parameter:
     """MSL's Types.Axis: a 3-vector with annotation Evaluate=true, here a structural
@@ -249,5 +265,6 @@ class PartialCutForceBaseSensor(PartialTwoFrames):
 
 
 __all__ = ["AxisParameter", "axis_value", "unit_axis", "ZeroFolding", "Frame", "Frame_a",
-           "Frame_b", "Frame_resolve", "find_world", "cardinality", "frame_equations", "assert_connected", "PartialOneFrame_a", "PartialOneFrame_b",
+           "Frame_b", "Frame_resolve", "ConditionalFrameResolve", "find_world", "cardinality",
+           "frame_equations", "assert_connected", "PartialOneFrame_a", "PartialOneFrame_b",
            "PartialTwoFrames", "PartialElementaryJoint", "PartialCutForceBaseSensor"]

@@ -40,6 +40,21 @@ from .parts import CARDAN_SINGULARITY, _check_sequence, _given, _vec_norm, _visu
 
 EPS = 2.2204460492503131e-16
 
+#: Joint coordinates and velocities (name, unit, description) of Revolute, Prismatic,
+#: Cylindrical and Planar.
+_PHI = ("phi", "rad", "Relative rotation angle from frame_a to frame_b")
+_W = ("w", "rad/s", "First derivative of angle phi (relative angular velocity)")
+_S = ("s", "m", "Relative distance between frame_a and frame_b")
+_V = ("v", "m/s", "First derivative of s (relative velocity)")
+
+
+def _joint_coordinates(joint, *coordinates):
+    """Declare the joint coordinates and velocities (name, unit, description) of `joint`:
+    start value 0, state priority stateSelect."""
+    for name, unit, description in coordinates:
+        setattr(joint, name, Variable(0.0, unit=unit, state_select=joint.stateSelect,
+                                      description=description))
+
 
 class Revolute(ZeroFolding, PartialElementaryJoint):
     """Revolute joint: 1 rotational degree of freedom about the axis n (2 potential states).
@@ -74,11 +89,7 @@ class Revolute(ZeroFolding, PartialElementaryJoint):
 
     def build(self):
         super().build()
-        self.phi = Variable(0.0, unit="rad", state_select=self.stateSelect,
-                            description="Relative rotation angle from frame_a to frame_b")
-        self.w = Variable(0.0, unit="rad/s", state_select=self.stateSelect,
-                          description="First derivative of angle phi (relative angular "
-                                      "velocity)")
+        _joint_coordinates(self, _PHI, _W)
         self.e = ca.DM(unit_axis(self, "n"))   # unit vector along the axis (constant)
         if self.useAxisFlange:
             self.axis = rotational.Flange_a()
@@ -144,10 +155,7 @@ class Prismatic(ZeroFolding, PartialElementaryJoint):
 
     def build(self):
         super().build()
-        self.s = Variable(0.0, unit="m", state_select=self.stateSelect,
-                          description="Relative distance between frame_a and frame_b")
-        self.v = Variable(0.0, unit="m/s", state_select=self.stateSelect,
-                          description="First derivative of s (relative velocity)")
+        _joint_coordinates(self, _S, _V)
         self.e = ca.DM(unit_axis(self, "n"))   # unit vector along the axis (constant)
         if self.useAxisFlange:
             self.axis = translational.Flange_a()
@@ -173,12 +181,15 @@ class Prismatic(ZeroFolding, PartialElementaryJoint):
 
 
 class _RelativeOrientationStates:
-    """Quaternion or Cardan-angle states of a relative rotation (Spherical, FreeMotion)."""
+    """Quaternion or Cardan-angle states of a relative rotation (Spherical, FreeMotion): the
+    start-value parameters (_REL_INIT_PARAMS), their checks and initial equations, and the
+    orientation of the frame farther from the root from the other one."""
 
     def _declare_orientation(self, enforce, w_name, w_sel):
         R_start = self.R_rel_start()
         w_start = frames.resolve2(R_start, self.w_rel_a_start)
-        self._w_rel_start = w_start   # w_rel_a_fixed: initial equation (see _relative_initial)
+        self._w_rel_start = w_start   # w_rel_a_fixed: initial equation (initial_equations)
+        self._w_rel_name = w_name
         setattr(self, w_name, Variable(w_start, shape=3, unit="rad/s", state_select=w_sel,
                                        description="Dummy or relative angular velocity of "
                                                    "frame_b with respect to frame_a, resolved "
@@ -201,6 +212,20 @@ class _RelativeOrientationStates:
         if tuple(self.sequence_start) == tuple(self.sequence_angleStates):
             return self.angles_start
         return frames.axesRotationsAngles(self.R_rel_start(), self.sequence_angleStates)
+
+    def validate(self, value):
+        super().validate(value)
+        _check_sequence(self, "sequence_start", self.sequence_start)
+        _check_sequence(self, "sequence_angleStates", self.sequence_angleStates)
+
+    def _relative_frame_equation(self, R_rel):
+        """frame_b.R = absoluteRotation(frame_a.R, R_rel) if frame_a is rooted, else
+        frame_a.R = absoluteRotation(frame_b.R, inverseRotation(R_rel)) (R_rel: the rotation
+        from frame_a to frame_b)."""
+        fa, fb = self.frame_a, self.frame_b
+        if rooted(fa.R):
+            return frame_equations(fb, frames.absoluteRotation(fa.R, R_rel))
+        return frame_equations(fa, frames.absoluteRotation(fb.R, frames.inverseRotation(R_rel)))
 
     def _relative_rotation(self, w_rel):
         """(R_rel, equations) of the states for enforceStates=true."""
@@ -229,7 +254,9 @@ class _RelativeOrientationStates:
             eqs.append(w_rel == 0)
         return eqs
 
-    def _relative_initial(self, w_rel, fa, fb, enforce):
+    def initial_equations(self):
+        w_rel, fa, fb = getattr(self, self._w_rel_name), self.frame_a, self.frame_b
+        enforce = self.enforceStates
         eqs = []
         if self.angles_fixed:
             if not enforce:
@@ -243,7 +270,7 @@ class _RelativeOrientationStates:
             eqs.append(w_rel == self._w_rel_start)
         if self.z_rel_a_fixed:
             eqs.append(der(w_rel) == frames.resolve2(self.R_rel_start(), self.z_rel_a_start))
-        return eqs
+        return super().initial_equations() + eqs
 
 
 _REL_INIT_PARAMS = dict(
@@ -301,27 +328,14 @@ class Spherical(_RelativeOrientationStates, PartialTwoFrames):
         if enforce:
             branch(self.frame_a.R, self.frame_b.R)
 
-    def validate(self, value):
-        _check_sequence(self, "sequence_start", self.sequence_start)
-        _check_sequence(self, "sequence_angleStates", self.sequence_angleStates)
-
-    def initial_equations(self):
-        return super().initial_equations() + self._relative_initial(
-            self.w_rel, self.frame_a, self.frame_b, self.enforceStates)
-
     def equations(self):
         fa, fb = self.frame_a, self.frame_b
         eqs = [fa.t == 0, fb.t == 0, fb.r_0 == fa.r_0]
         if self.enforceStates:
             R_rel, state_eqs = self._relative_rotation(self.w_rel)
-            eqs += state_eqs
-            if rooted(fa.R):
-                eqs += [frame_equations(fb, frames.absoluteRotation(fa.R, R_rel)),
-                        0 == fa.f + frames.resolve1(R_rel, fb.f)]
-            else:
-                eqs += [frame_equations(fa, frames.absoluteRotation(
-                            fb.R, frames.inverseRotation(R_rel))),
-                        0 == fb.f + frames.resolve2(R_rel, fa.f)]
+            eqs += state_eqs + [self._relative_frame_equation(R_rel),
+                                (0 == fa.f + frames.resolve1(R_rel, fb.f)) if rooted(fa.R)
+                                else (0 == fb.f + frames.resolve2(R_rel, fa.f))]
         else:
             eqs += [0 == fa.f + frames.resolveRelative(fb.f, fb.R, fa.R)]
             eqs += self._dummies(self.w_rel, fa, fb)
@@ -361,14 +375,6 @@ class FreeMotion(_RelativeOrientationStates, PartialTwoFrames):
         if enforce:
             branch(self.frame_a.R, self.frame_b.R)
 
-    def validate(self, value):
-        _check_sequence(self, "sequence_start", self.sequence_start)
-        _check_sequence(self, "sequence_angleStates", self.sequence_angleStates)
-
-    def initial_equations(self):
-        return super().initial_equations() + self._relative_initial(
-            self.w_rel_b, self.frame_a, self.frame_b, self.enforceStates)
-
     def equations(self):
         fa, fb = self.frame_a, self.frame_b
         eqs = [der(self.r_rel_a) == self.v_rel_a, der(self.v_rel_a) == self.a_rel_a,
@@ -376,12 +382,7 @@ class FreeMotion(_RelativeOrientationStates, PartialTwoFrames):
                fa.f == 0, fa.t == 0, fb.f == 0, fb.t == 0]
         if self.enforceStates:
             R_rel, state_eqs = self._relative_rotation(self.w_rel_b)
-            eqs += state_eqs
-            if rooted(fa.R):
-                eqs.append(frame_equations(fb, frames.absoluteRotation(fa.R, R_rel)))
-            else:
-                eqs.append(frame_equations(fa, frames.absoluteRotation(
-                    fb.R, frames.inverseRotation(R_rel))))
+            eqs += state_eqs + [self._relative_frame_equation(R_rel)]
         else:
             eqs += self._dummies(self.w_rel_b, fa, fb)
         return super().equations() + eqs
@@ -411,19 +412,13 @@ class Universal(PartialTwoFrames):
 
     def build(self):
         super().build()
-        sel = self.stateSelect
         self.revolute_a = Revolute(n=self.n_a, stateSelect="never", animation=False)
         self.revolute_b = Revolute(n=self.n_b, stateSelect="never", animation=False)
-        self.phi_a = Variable(0.0, unit="rad", state_select=sel,
-                              description="Relative rotation angle from frame_a to "
-                                          "intermediate frame")
-        self.phi_b = Variable(0.0, unit="rad", state_select=sel,
-                              description="Relative rotation angle from intermediate frame to "
-                                          "frame_b")
-        self.w_a = Variable(0.0, unit="rad/s", state_select=sel,
-                            description="First derivative of angle phi_a")
-        self.w_b = Variable(0.0, unit="rad/s", state_select=sel,
-                            description="First derivative of angle phi_b")
+        _joint_coordinates(
+            self, ("phi_a", "rad", "Relative rotation angle from frame_a to intermediate frame"),
+            ("phi_b", "rad", "Relative rotation angle from intermediate frame to frame_b"),
+            ("w_a", "rad/s", "First derivative of angle phi_a"),
+            ("w_b", "rad/s", "First derivative of angle phi_b"))
         connect(self.frame_a, self.revolute_a.frame_a)
         connect(self.revolute_b.frame_b, self.frame_b)
         connect(self.revolute_a.frame_b, self.revolute_b.frame_a)
@@ -456,18 +451,9 @@ class Cylindrical(PartialTwoFrames):
 
     def build(self):
         super().build()
-        sel = self.stateSelect
         self.prismatic = Prismatic(n=self.n, stateSelect="never", animation=False)
         self.revolute = Revolute(n=self.n, stateSelect="never", animation=False)
-        self.s = Variable(0.0, unit="m", state_select=sel,
-                          description="Relative distance between frame_a and frame_b")
-        self.phi = Variable(0.0, unit="rad", state_select=sel,
-                            description="Relative rotation angle from frame_a to frame_b")
-        self.v = Variable(0.0, unit="m/s", state_select=sel,
-                          description="First derivative of s (relative velocity)")
-        self.w = Variable(0.0, unit="rad/s", state_select=sel,
-                          description="First derivative of angle phi (relative angular "
-                                      "velocity)")
+        _joint_coordinates(self, _S, _PHI, _V, _W)
         connect(self.frame_a, self.prismatic.frame_a)
         connect(self.prismatic.frame_b, self.revolute.frame_a)
         connect(self.revolute.frame_b, self.frame_b)
@@ -509,7 +495,6 @@ class Planar(PartialTwoFrames):
 
     def build(self):
         super().build()
-        sel = self.stateSelect
         n, nx = unit_axis(self, "n"), axis_value(self, "n_x")
         if np.linalg.norm(np.cross(n, nx)) <= 1e-12:
             raise ParameterError(self, "n_x", "must not be parallel to n", nx)
@@ -518,16 +503,14 @@ class Planar(PartialTwoFrames):
         self.prismatic_y = Prismatic(n=tuple(np.cross(n, nx)), stateSelect="never",
                                      animation=False)
         self.revolute = Revolute(n=tuple(n), stateSelect="never", animation=False)
-        for name, unit, desc in (("s_x", "m", "Relative distance along first prismatic joint "
-                                              "starting at frame_a"),
-                                 ("s_y", "m", "Relative distance along second prismatic joint "
-                                              "starting at first prismatic joint"),
-                                 ("phi", "rad", "Relative rotation angle from frame_a to "
-                                                "frame_b"),
-                                 ("v_x", "m/s", "First derivative of s_x"),
-                                 ("v_y", "m/s", "First derivative of s_y"),
-                                 ("w", "rad/s", "First derivative of angle phi")):
-            setattr(self, name, Variable(0.0, unit=unit, state_select=sel, description=desc))
+        _joint_coordinates(
+            self, ("s_x", "m", "Relative distance along first prismatic joint starting at "
+                               "frame_a"),
+            ("s_y", "m", "Relative distance along second prismatic joint starting at first "
+                         "prismatic joint"),
+            _PHI, ("v_x", "m/s", "First derivative of s_x"),
+            ("v_y", "m/s", "First derivative of s_y"),
+            ("w", "rad/s", "First derivative of angle phi"))
         connect(self.frame_a, self.prismatic_x.frame_a)
         connect(self.prismatic_x.frame_b, self.prismatic_y.frame_a)
         connect(self.prismatic_y.frame_b, self.revolute.frame_a)
@@ -539,6 +522,26 @@ class Planar(PartialTwoFrames):
             self.phi == self.revolute.phi,
             self.v_x == der(self.s_x), self.v_y == der(self.s_y), self.w == der(self.phi),
             self.a_x == der(self.v_x), self.a_y == der(self.v_y), self.wd == der(self.w)]
+
+
+def _declare_residue(joint):
+    """constraintResidue [1], the residue of the rod-length constraint (a modifier may bind
+    it; then _rod_constraint states no equation of its own)."""
+    joint._residue_given = "constraintResidue" in joint._modifiers
+    joint.constraintResidue = Variable(unit="1", description="Constraint equation of joint in "
+                                                             "residue form")
+
+
+def _rod_constraint(joint):
+    """constraintResidue = rRod_0*rRod_0 - rodLength^2 (unless bound by a modifier) and,
+    with computeRodLength, der(rodLength) = 0."""
+    L = joint.rodLength
+    eqs = []
+    if not joint._residue_given:
+        eqs.append(joint.constraintResidue == ca.dot(joint.rRod_0, joint.rRod_0) - L * L)
+    if joint.computeRodLength:
+        eqs.append(der(L) == 0)
+    return eqs
 
 
 def _rod_length(component, default):
@@ -617,10 +620,7 @@ class SphericalSpherical(PartialTwoFrames):
                                                               "frame")
         self.rRod_a = Variable(shape=3, unit="m", description="Position vector from frame_a to "
                                                               "frame_b resolved in frame_a")
-        given = "constraintResidue" in self._modifiers
-        self.constraintResidue = Variable(unit="1", description="Constraint equation of joint "
-                                                                "in residue form")
-        self._residue_given = given
+        _declare_residue(self)
 
     def validate(self, value):
         if self.m < 0:
@@ -636,11 +636,7 @@ class SphericalSpherical(PartialTwoFrames):
                self.rRod_a == frames.resolve2(fa.R, self.rRod_0),
                self.eRod_a == self.rRod_a / L,
                self.constraintResidue == 0,
-               fa.t == 0, fb.t == 0]
-        if not self._residue_given:
-            eqs.append(self.constraintResidue == ca.dot(self.rRod_0, self.rRod_0) - L * L)
-        if self.computeRodLength:
-            eqs.append(der(L) == 0)
+               fa.t == 0, fb.t == 0] + _rod_constraint(self)
         if self.m > 0:
             m = self.m
             eqs += [self.r_CM_0 == fa.r_0 + self.rRod_0 / 2,
@@ -707,9 +703,7 @@ class UniversalSpherical(PartialTwoFrames):
     cylinderDiameter = _visual(None)
     cylinderColor = _visual((255, 0, 0))
     specularCoefficient = _visual(None)
-    kinematicConstraint = Parameter(True, description="= false, if no constraint shall be "
-                                                      "defined, due to analytically solving a "
-                                                      "kinematic loop")
+    kinematicConstraint = SphericalSpherical.kinematicConstraint
     checkTotalPower = Parameter(False, description="= true, if total power flowing into this "
                                                    "component shall be determined")
     f_rod = Variable(unit="N", description="Constraint force in direction of the rod "
@@ -771,9 +765,7 @@ class UniversalSpherical(PartialTwoFrames):
         self.rRod_a = Variable(self.rRod_ia, shape=3, unit="m",
                                description="Position vector from origin of frame_a to origin "
                                            "of frame_b resolved in frame_a")
-        self._residue_given = "constraintResidue" in self._modifiers
-        self.constraintResidue = Variable(unit="1", description="Constraint equation of joint "
-                                                                "in residue form")
+        _declare_residue(self)
         branch(self.frame_a.R, self.frame_ia.R)
 
     def validate(self, value):
@@ -822,10 +814,7 @@ class UniversalSpherical(PartialTwoFrames):
                fb.t == 0,
                0 == fa.f + self.f_b_a + self.f_ia_a,
                0 == fa.t + self.t_ia_a + ca.cross(self.rRod_a, self.f_b_a)]
-        if not self._residue_given:
-            eqs.append(self.constraintResidue == ca.dot(self.rRod_0, self.rRod_0) - L * L)
-        if self.computeRodLength:
-            eqs.append(der(L) == 0)
+        eqs += _rod_constraint(self)
         if self.checkTotalPower:
             eqs.append(self.totalPower ==
                        ca.dot(fa.f, frames.resolve2(fa.R, der(fa.r_0))) +

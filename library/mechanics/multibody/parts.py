@@ -79,6 +79,20 @@ def _check_inner(component, inner, outer):
                                                f"({float(vo):g})", float(vi))
 
 
+def _absolute_kinematics(component, state_select, r_description="Position vector from origin "
+                         "of world frame to origin of frame_a"):
+    """Declare r_0 [m] (frame_a.r_0), v_0 = der(r_0) [m/s] and a_0 = der(v_0) [m/s2], resolved
+    in the world frame; r_0 and v_0 with the state priority state_select."""
+    component.r_0 = Variable(np.zeros(3), shape=3, unit="m", state_select=state_select,
+                             description=r_description)
+    component.v_0 = Variable(np.zeros(3), shape=3, unit="m/s", state_select=state_select,
+                             description="Absolute velocity of frame_a, resolved in world "
+                                         "frame (= der(r_0))")
+    component.a_0 = Variable(np.zeros(3), shape=3, unit="m/s2",
+                             description="Absolute acceleration of frame_a resolved in world "
+                                         "frame (= der(v_0))")
+
+
 def _world_width_fraction(component) -> float:
     w = find_world(component, required=False)
     return w.defaultWidthFraction if w is not None else 20.0
@@ -303,16 +317,7 @@ class Body(ZeroFolding, Component):
         _check_sequence(self, "sequence_start", self.sequence_start)
         _check_sequence(self, "sequence_angleStates", self.sequence_angleStates)
         enforce = self.enforceStates
-        abs_sel = "always" if enforce else "avoid"
-        self.r_0 = Variable(np.zeros(3), shape=3, unit="m", state_select=abs_sel,
-                            description="Position vector from origin of world frame to origin "
-                                        "of frame_a")
-        self.v_0 = Variable(np.zeros(3), shape=3, unit="m/s", state_select=abs_sel,
-                            description="Absolute velocity of frame_a, resolved in world "
-                                        "frame (= der(r_0))")
-        self.a_0 = Variable(np.zeros(3), shape=3, unit="m/s2",
-                            description="Absolute acceleration of frame_a resolved in world "
-                                        "frame (= der(v_0))")
+        _absolute_kinematics(self, "always" if enforce else "avoid")
         R_start = self.R_start()
         # w_0_fixed/z_0_fixed are stated as initial equations (see initial_equations)
         self.w_a = Variable(frames.resolve2(R_start, self.w_0_start), shape=3, unit="rad/s",
@@ -453,6 +458,7 @@ class Body(ZeroFolding, Component):
 
 
 # --- bodies with two frames ---------------------------------------------------------------------
+_INERTIA = ("I_11", "I_22", "I_33", "I_21", "I_31", "I_32")
 _BODY_PASS = ("sequence_start", "angles_fixed", "angles_start", "w_0_fixed", "w_0_start",
               "z_0_fixed", "z_0_start", "useQuaternions", "sequence_angleStates")
 
@@ -463,37 +469,18 @@ class _BodyWithTwoFrames(PartialTwoFrames):
     kinematic variables r_0 = frame_a.r_0, v_0 = der(r_0), a_0 = der(v_0)."""
     animation = Parameter(True, description="= true, if animation shall be enabled")
     angles_fixed = Body.angles_fixed
-    angles_start = Parameter([0.0, 0.0, 0.0], unit="rad",
-                             description="Initial values of angles to rotate world frame "
-                                         "around 'sequence_start' axes into frame_a")
-    sequence_start = Parameter((1, 2, 3), structural=True,
-                               description="Sequence of rotations to rotate world frame into "
-                                           "frame_a at initial time")
+    angles_start = Body.angles_start
+    sequence_start = Body.sequence_start
     w_0_fixed = Body.w_0_fixed
-    w_0_start = Parameter([0.0, 0.0, 0.0], unit="rad/s",
-                          description="Initial or guess values of angular velocity of frame_a "
-                                      "resolved in world frame")
+    w_0_start = Body.w_0_start
     z_0_fixed = Body.z_0_fixed
-    z_0_start = Parameter([0.0, 0.0, 0.0], unit="rad/s2",
-                          description="Initial values of angular acceleration z_0 = der(w_0)")
+    z_0_start = Body.z_0_start
     enforceStates = Body.enforceStates
     useQuaternions = Body.useQuaternions
-    sequence_angleStates = Parameter((1, 2, 3), structural=True,
-                                     description="Sequence of rotations to rotate world frame "
-                                                 "into frame_a around the 3 angles used as "
-                                                 "potential states")
+    sequence_angleStates = Body.sequence_angleStates
 
     def _kinematic_variables(self):
-        sel = "always" if self.enforceStates else "avoid"
-        self.r_0 = Variable(np.zeros(3), shape=3, unit="m", state_select=sel,
-                            description="Position vector from origin of world frame to origin "
-                                        "of frame_a")
-        self.v_0 = Variable(np.zeros(3), shape=3, unit="m/s", state_select=sel,
-                            description="Absolute velocity of frame_a, resolved in world "
-                                        "frame (= der(r_0))")
-        self.a_0 = Variable(np.zeros(3), shape=3, unit="m/s2",
-                            description="Absolute acceleration of frame_a resolved in world "
-                                        "frame (= der(v_0))")
+        _absolute_kinematics(self, "always" if self.enforceStates else "avoid")
 
     def _length_direction(self, rel):
         """lengthDirection (structural; the zero vector stands for MSL's default r - r_shape)
@@ -510,8 +497,37 @@ class _BodyWithTwoFrames(PartialTwoFrames):
                                  "the length direction r - r_shape must not be the zero "
                                  "vector (a body of zero length)", value("r"))
 
-    def _body_modifiers(self):
-        return {k: getattr(self, k) for k in _BODY_PASS}
+    def _body(self, **inertia):
+        """The Body ``body`` at frame_a: m, r_CM and the inertia elements I_11..I_32 given,
+        the start values of this body passed on (_BODY_PASS), no animation, no enforced
+        states."""
+        return Body(r_CM=self.r_CM, m=self.m, **inertia, animation=False, enforceStates=False,
+                    **{k: getattr(self, k) for k in _BODY_PASS})
+
+    def _shape_length(self, description):
+        """BodyBox, BodyCylinder: the kinematic variables and length = |r - r_shape| [m];
+        returns the length direction (see _length_direction)."""
+        self._kinematic_variables()
+        rel = self.r - self.r_shape
+        ld = self._length_direction(rel)
+        self.length = Parameter(ca.norm_2(rel), unit="m", description=description)
+        return ld
+
+    def _shape_parts(self, ld, R_shape, inertia, shapeType, r_CM_description, I_description):
+        """BodyBox, BodyCylinder: r_CM = r_shape + normalize(ld)*length/2 [m] and
+        I = resolveDyade1(R_shape, diag(inertia)) [kg.m2] (inertia: the principal inertias
+        about the centre of mass, in the shape's frame R_shape), then ``body`` (Body with m,
+        r_CM, I) and ``frameTranslation`` (FixedTranslation r, drawn as shapeType)."""
+        self.r_CM = Parameter(self.r_shape + frames.normalize(ld) * self.length / 2,
+                              unit="m", description=r_CM_description)
+        self.I = Parameter(frames.resolveDyade1(R_shape, ca.diag(inertia)), unit="kg.m2",
+                           description=I_description)
+        I = self.I
+        self.body = self._body(I_11=I[0, 0], I_22=I[1, 1], I_33=I[2, 2], I_21=I[1, 0],
+                               I_31=I[2, 0], I_32=I[2, 1])
+        self.frameTranslation = FixedTranslation(r=self.r, animation=self.animation,
+                                                 shapeType=shapeType)
+        self._connect_parts()
 
     def _connect_parts(self):
         from acausal import connect
@@ -561,9 +577,7 @@ class BodyShape(_BodyWithTwoFrames):
         super().build()
         self._kinematic_variables()
         self.frameTranslation = FixedTranslation(r=self.r, animation=False)
-        self.body = Body(r_CM=self.r_CM, m=self.m, I_11=self.I_11, I_22=self.I_22,
-                         I_33=self.I_33, I_21=self.I_21, I_31=self.I_31, I_32=self.I_32,
-                         animation=False, enforceStates=False, **self._body_modifiers())
+        self.body = self._body(**{k: getattr(self, k) for k in _INERTIA})
         self._connect_parts()
 
 
@@ -602,10 +616,7 @@ class BodyBox(_BodyWithTwoFrames):
 
     def build(self):
         super().build()
-        self._kinematic_variables()
-        rel = self.r - self.r_shape
-        ld = self._length_direction(rel)
-        self.length = Parameter(ca.norm_2(rel), unit="m", description="Length of box")
+        ld = self._shape_length("Length of box")
         self.width = Parameter(self.length / _world_width_fraction(self), unit="m",
                                description="Width of box")
         self.height = Parameter(self.width, unit="m", description="Height of box")
@@ -620,23 +631,15 @@ class BodyBox(_BodyWithTwoFrames):
         self.mi = Parameter(rho * L * iW * iH, unit="kg", description="Mass of hole of box")
         self.m = Parameter(self.mo - self.mi, unit="kg", description="Mass of box")
         mo, mi = self.mo, self.mi
-        self.r_CM = Parameter(self.r_shape + frames.normalize(ld) * L / 2,
-                              unit="m", description="Position vector from origin of frame_a "
-                                                    "to center of mass, resolved in frame_a")
-        Rb = frames.from_nxy(self.r, axis_value(self, "widthDirection"))
         diag = ca.vertcat(mo * (W * W + H * H) - mi * (iW * iW + iH * iH),
                           mo * (L * L + H * H) - mi * (L * L + iH * iH),
                           mo * (L * L + W * W) - mi * (L * L + iW * iW)) / 12
-        self.I = Parameter(frames.resolveDyade1(Rb, ca.diag(diag)), unit="kg.m2",
-                           description="Inertia tensor of body box with respect to center of "
-                                       "mass, parallel to frame_a")
-        I = self.I
-        self.body = Body(r_CM=self.r_CM, m=self.m, I_11=I[0, 0], I_22=I[1, 1], I_33=I[2, 2],
-                         I_21=I[1, 0], I_31=I[2, 0], I_32=I[2, 1], animation=False,
-                         enforceStates=False, **self._body_modifiers())
-        self.frameTranslation = FixedTranslation(r=self.r, animation=self.animation,
-                                                 shapeType="box")
-        self._connect_parts()
+        self._shape_parts(ld, frames.from_nxy(self.r, axis_value(self, "widthDirection")),
+                          diag, shapeType="box",
+                          r_CM_description="Position vector from origin of frame_a to center "
+                                           "of mass, resolved in frame_a",
+                          I_description="Inertia tensor of body box with respect to center "
+                                        "of mass, parallel to frame_a")
 
     def validate(self, value):
         self._check_length_direction(value)
@@ -682,10 +685,7 @@ class BodyCylinder(_BodyWithTwoFrames):
 
     def build(self):
         super().build()
-        self._kinematic_variables()
-        rel = self.r - self.r_shape
-        ld = self._length_direction(rel)
-        self.length = Parameter(ca.norm_2(rel), unit="m", description="Length of cylinder")
+        ld = self._shape_length("Length of cylinder")
         self.diameter = Parameter(self.length / _world_width_fraction(self), unit="m",
                                   description="Diameter of cylinder")
         _check_inner(self, "innerDiameter", "diameter")
@@ -704,21 +704,13 @@ class BodyCylinder(_BodyWithTwoFrames):
                                                        "center of mass, perpendicular to "
                                                        "cylinder axis")
         self.m = Parameter(mo - mi, unit="kg", description="Mass of cylinder")
-        self.r_CM = Parameter(self.r_shape + frames.normalize(ld) * L / 2,
-                              unit="m", description="Position vector from frame_a to center "
-                                                    "of mass, resolved in frame_a")
-        Rc = frames.from_nxy(self.r, [0.0, 1.0, 0.0])
         diag = ca.vertcat((mo * ro * ro - mi * ri * ri) / 2, self.I22, self.I22)
-        self.I = Parameter(frames.resolveDyade1(Rc, ca.diag(diag)), unit="kg.m2",
-                           description="Inertia tensor of cylinder with respect to center of "
-                                       "mass, resolved in frame parallel to frame_a")
-        I = self.I
-        self.body = Body(r_CM=self.r_CM, m=self.m, I_11=I[0, 0], I_22=I[1, 1], I_33=I[2, 2],
-                         I_21=I[1, 0], I_31=I[2, 0], I_32=I[2, 1], animation=False,
-                         enforceStates=False, **self._body_modifiers())
-        self.frameTranslation = FixedTranslation(r=self.r, animation=self.animation,
-                                                 shapeType="pipecylinder")
-        self._connect_parts()
+        self._shape_parts(ld, frames.from_nxy(self.r, [0.0, 1.0, 0.0]), diag,
+                          shapeType="pipecylinder",
+                          r_CM_description="Position vector from frame_a to center of mass, "
+                                           "resolved in frame_a",
+                          I_description="Inertia tensor of cylinder with respect to center "
+                                        "of mass, resolved in frame parallel to frame_a")
 
     def validate(self, value):
         self._check_length_direction(value)
@@ -750,16 +742,9 @@ class PointMass(Component):
 
     def build(self):
         super().build()
-        sel = self.stateSelect
-        self.r_0 = Variable(np.zeros(3), shape=3, unit="m", state_select=sel,
-                            description="Position vector from origin of world frame to origin "
-                                        "of frame_a, resolved in world frame")
-        self.v_0 = Variable(np.zeros(3), shape=3, unit="m/s", state_select=sel,
-                            description="Absolute velocity of frame_a, resolved in world "
-                                        "frame (= der(r_0))")
-        self.a_0 = Variable(np.zeros(3), shape=3, unit="m/s2",
-                            description="Absolute acceleration of frame_a resolved in world "
-                                        "frame (= der(v_0))")
+        _absolute_kinematics(self, self.stateSelect,
+                             "Position vector from origin of world frame to origin of frame_a, "
+                             "resolved in world frame")
         potential_root(self.frame_a.R, 10000)
 
     def equations(self):

@@ -17,9 +17,9 @@ import casadi as ca
 from acausal import Parameter, RealOutput, Variable, der, noEvent, smooth
 
 from . import frames
-from .forces import RESOLVE_IN_FRAME_A, RESOLVE_IN_FRAME_AB, _resolve_frame, _resolve_zero
-from .interfaces import (PartialCutForceBaseSensor, PartialOneFrame_a, PartialTwoFrames,
-                         assert_connected)
+from .forces import RESOLVE_IN_FRAME_A, RESOLVE_IN_FRAME_AB
+from .interfaces import (ConditionalFrameResolve, PartialCutForceBaseSensor, PartialOneFrame_a,
+                         PartialTwoFrames, assert_connected)
 from .parts import _visual
 
 
@@ -35,19 +35,14 @@ def _resolve_out(component, v_world):
     return frames.resolve2(component.frame_resolve.R, v_world)
 
 
-class _AbsoluteSensor(PartialOneFrame_a):
+class _AbsoluteSensor(ConditionalFrameResolve, PartialOneFrame_a):
     resolveInFrame = Parameter("frame_a", choices=RESOLVE_IN_FRAME_A,
                                description="Frame in which the output vector is resolved "
                                            "(world, frame_a, or frame_resolve)")
 
-    def build(self):
-        super().build()
-        _resolve_frame(self, RESOLVE_IN_FRAME_A)
-
     def equations(self):
         assert_connected(self, self.frame_a)
-        return super().equations() + _resolve_zero(self) + [self.frame_a.f == 0,
-                                                            self.frame_a.t == 0]
+        return super().equations() + [self.frame_a.f == 0, self.frame_a.t == 0]
 
 
 class AbsolutePosition(_AbsoluteSensor):
@@ -91,20 +86,15 @@ class AbsoluteAngles(PartialOneFrame_a):
             self.angles == frames.axesRotationsAngles(fa.R, self.sequence, self.guessAngle1)]
 
 
-class _RelativeSensor(PartialTwoFrames):
+class _RelativeSensor(ConditionalFrameResolve, PartialTwoFrames):
     resolveInFrame = Parameter("frame_a", choices=RESOLVE_IN_FRAME_AB,
                                description="Frame in which the output vector is resolved "
                                            "(world, frame_a, frame_b, or frame_resolve)")
 
-    def build(self):
-        super().build()
-        _resolve_frame(self, RESOLVE_IN_FRAME_AB)
-
     def equations(self):
         fa, fb = self.frame_a, self.frame_b
         assert_connected(self, fa, fb)
-        return super().equations() + _resolve_zero(self) + [fa.f == 0, fa.t == 0, fb.f == 0,
-                                                            fb.t == 0]
+        return super().equations() + [fa.f == 0, fa.t == 0, fb.f == 0, fb.t == 0]
 
 
 class RelativePosition(_RelativeSensor):
@@ -171,7 +161,7 @@ class Distance(PartialTwoFrames):
                                                   L2 / (2 * self.s_small) * (3 - L2 / s2)))]
 
 
-class _CutSensor(PartialCutForceBaseSensor):
+class _CutSensor(ConditionalFrameResolve, PartialCutForceBaseSensor):
     resolveInFrame = Parameter("frame_a", choices=RESOLVE_IN_FRAME_A,
                                description="Frame in which output vector(s) is/are resolved "
                                            "(world, frame_a, or frame_resolve)")
@@ -180,10 +170,6 @@ class _CutSensor(PartialCutForceBaseSensor):
                                                "negative sign (= frame_b.f/t)")
     animation = Parameter(True, description="= true, if animation shall be enabled")
     specularCoefficient = _visual(None)
-
-    def build(self):
-        super().build()
-        _resolve_frame(self, RESOLVE_IN_FRAME_A)
 
     def _out(self, v_a):
         fa = self.frame_a
@@ -197,7 +183,7 @@ class _CutSensor(PartialCutForceBaseSensor):
 
     def equations(self):
         assert_connected(self, self.frame_a, self.frame_b)
-        return super().equations() + _resolve_zero(self)
+        return super().equations()
 
 
 class CutForce(_CutSensor):

@@ -16,6 +16,29 @@ from .interfaces import EPS, PartialElementaryOneFlangeAndSupport2, PartialTorqu
 BESSEL_AF, BESSEL_BF = 1.3617, 0.6180
 
 
+def _exact_and_f_crit():
+    """The parameters exact and f_crit of Position and Speed (here and in Translational)."""
+    return (Parameter(False, description="Is true/false for exact treatment/filtering of the "
+                                         "input signal, respectively"),
+            Parameter(50.0, unit="Hz", description="If exact=false, critical frequency of "
+                                                   "filter to filter input signal"))
+
+
+def _position_filter(q, w, a, q_ref, f_crit):
+    """Position with exact=false: the reference q_ref through the critically damped
+    2nd-order Bessel filter, w = der(q), a = der(w),
+    a = ((q_ref - q)*w_crit - af*w)*(w_crit/bf), w_crit = 2*pi*f_crit [rad/s]."""
+    w_crit = 2 * math.pi * f_crit
+    return [w == der(q), a == der(w),
+            a == ((q_ref - q) * w_crit - BESSEL_AF * w) * (w_crit / BESSEL_BF)]
+
+
+def _speed_filter(w, a, w_ref, f_crit):
+    """Speed with exact=false: the first-order filter a = der(w),
+    a = (w_ref - w)*w_crit, w_crit = 2*pi*f_crit [rad/s]."""
+    return [a == der(w), a == (w_ref - w) * (2 * math.pi * f_crit)]
+
+
 class Torque(PartialElementaryOneFlangeAndSupport2):
     """Input signal acting as external torque on a flange: flange.tau = -tau [N.m]."""
     tau = RealInput(unit="N.m", description="Accelerating torque acting at flange "
@@ -98,10 +121,7 @@ class Position(PartialElementaryOneFlangeAndSupport2):
     w = der(phi), a = der(w), a = ((phi_ref - phi)*w_crit - af*w)*(w_crit/bf), af = 1.3617,
     bf = 0.6180; it starts at phi = phi_ref.
     """
-    exact = Parameter(False, description="Is true/false for exact treatment/filtering of the "
-                                         "input signal, respectively")
-    f_crit = Parameter(50.0, unit="Hz", description="If exact=false, critical frequency of "
-                                                    "filter to filter input signal")
+    exact, f_crit = _exact_and_f_crit()
     phi_ref = RealInput(unit="rad", description="Reference angle of flange with respect to "
                                                 "support as input signal")
     a = Variable(0.0, unit="rad/s2", description="If exact=false, Angular acceleration of "
@@ -125,10 +145,7 @@ class Position(PartialElementaryOneFlangeAndSupport2):
         if self.exact:
             eqs += [self.phi == self.phi_ref, self.w == 0, self.a == 0]
         else:
-            w_crit = 2 * math.pi * self.f_crit
-            eqs += [self.w == der(self.phi), self.a == der(self.w),
-                    self.a == ((self.phi_ref - self.phi) * w_crit - BESSEL_AF * self.w)
-                    * (w_crit / BESSEL_BF)]
+            eqs += _position_filter(self.phi, self.w, self.a, self.phi_ref, self.f_crit)
         return super().equations() + eqs
 
 
@@ -139,10 +156,7 @@ class Speed(PartialElementaryOneFlangeAndSupport2):
     w = w_ref (a = 0 as dummy). exact=False: first-order filter a = der(w),
     a = (w_ref - w)*w_crit with w_crit = 2*pi*f_crit (f_crit [Hz]); it starts at w = w_ref.
     """
-    exact = Parameter(False, description="Is true/false for exact treatment/filtering of the "
-                                         "input signal, respectively")
-    f_crit = Parameter(50.0, unit="Hz", description="If exact=false, critical frequency of "
-                                                    "filter to filter input signal")
+    exact, f_crit = _exact_and_f_crit()
     w_ref = RealInput(unit="rad/s", description="Reference angular velocity of flange with "
                                                 "respect to support as input signal")
     phi = Variable(0.0, fixed=True, unit="rad", state_select="prefer",
@@ -163,8 +177,7 @@ class Speed(PartialElementaryOneFlangeAndSupport2):
         if self.exact:
             eqs += [self.w == self.w_ref, self.a == 0]
         else:
-            eqs += [self.a == der(self.w),
-                    self.a == (self.w_ref - self.w) * (2 * math.pi * self.f_crit)]
+            eqs += _speed_filter(self.w, self.a, self.w_ref, self.f_crit)
         return super().equations() + eqs
 
 

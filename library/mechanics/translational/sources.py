@@ -6,11 +6,9 @@ Positions in m, velocities in m/s, accelerations in m/s2, forces in N, frequenci
 """
 from __future__ import annotations
 
-import math
-
 from acausal import Parameter, RealInput, Variable, der
 
-from ..rotational.sources import BESSEL_AF, BESSEL_BF
+from ..rotational.sources import _exact_and_f_crit, _position_filter, _speed_filter
 from .interfaces import PartialElementaryOneFlangeAndSupport2, PartialForce
 
 
@@ -43,10 +41,7 @@ class Position(PartialElementaryOneFlangeAndSupport2):
     a = ((s_ref - s)*w_crit - af*v)*(w_crit/bf), af = 1.3617, bf = 0.6180; it starts at
     s = s_ref.
     """
-    exact = Parameter(False, description="Is true/false for exact treatment/filtering of the "
-                                         "input signal, respectively")
-    f_crit = Parameter(50.0, unit="Hz", description="If exact=false, critical frequency of "
-                                                    "filter to filter input signal")
+    exact, f_crit = _exact_and_f_crit()
     s_ref = RealInput(unit="m", description="Reference position of flange as input signal")
     a = Variable(0.0, unit="m/s2", description="If exact=false, absolute acceleration of "
                                                "flange else dummy")
@@ -67,10 +62,7 @@ class Position(PartialElementaryOneFlangeAndSupport2):
         if self.exact:
             eqs = [self.s == self.s_ref, self.v == 0, self.a == 0]
         else:
-            w_crit = 2 * math.pi * self.f_crit
-            eqs = [self.v == der(self.s), self.a == der(self.v),
-                   self.a == ((self.s_ref - self.s) * w_crit - BESSEL_AF * self.v)
-                   * (w_crit / BESSEL_BF)]
+            eqs = _position_filter(self.s, self.v, self.a, self.s_ref, self.f_crit)
         return super().equations() + eqs
 
 
@@ -81,10 +73,7 @@ class Speed(PartialElementaryOneFlangeAndSupport2):
     exact=False: first-order filter a = der(v), a = (v_ref - v)*w_crit with
     w_crit = 2*pi*f_crit (f_crit [Hz]); it starts at v = v_ref.
     """
-    exact = Parameter(False, description="Is true/false for exact treatment/filtering of the "
-                                         "input signal, respectively")
-    f_crit = Parameter(50.0, unit="Hz", description="If exact=false, critical frequency of "
-                                                    "filter to filter input signal")
+    exact, f_crit = _exact_and_f_crit()
     v_ref = RealInput(unit="m/s", description="Reference speed of flange as input signal")
     a = Variable(unit="m/s2", description="If exact=false, absolute acceleration of flange "
                                           "else dummy")
@@ -105,8 +94,7 @@ class Speed(PartialElementaryOneFlangeAndSupport2):
         if self.exact:
             eqs += [self.v == self.v_ref, self.a == 0]
         else:
-            eqs += [self.a == der(self.v),
-                    self.a == (self.v_ref - self.v) * (2 * math.pi * self.f_crit)]
+            eqs += _speed_filter(self.v, self.a, self.v_ref, self.f_crit)
         return super().equations() + eqs
 
 

@@ -1,11 +1,10 @@
 """Modelica.Electrical.Machines.Utilities.ParameterRecords: machine data records."""
 from __future__ import annotations
 
-import math
-
 from acausal import Parameter
 
 from .._records import ParameterRecord, record
+from ..interfaces import PartialBasicDCMachine
 from ..losses import BrushParameters, CoreParameters, FrictionParameters, StrayLoadParameters
 from ..losses.dc_machines import brushVoltageDrop
 from ..thermal import convertResistance
@@ -24,17 +23,15 @@ class DcPermanentMagnetData(ParameterRecord):
     Sub-records take a dict of modifiers: ``DcPermanentMagnetData(brushParameters={"V": 1})``.
     """
     Jr = Parameter(0.15, unit="kg.m2", min=0.0, description="Rotor's moment of inertia")
-    VaNominal = Parameter(100.0, unit="V", description="Nominal armature voltage")
-    IaNominal = Parameter(100.0, unit="A", description="Nominal armature current (>0..Motor, "
-                                                       "<0..Generator)")
-    wNominal = Parameter(1425 * 2 * math.pi / 60, unit="rad/s", description="Nominal speed")
-    TaNominal = Parameter(293.15, unit="K", min=0.0, description="Nominal armature temperature")
-    Ra = Parameter(0.05, unit="Ohm", description="Armature resistance at TaRef")
-    TaRef = Parameter(293.15, unit="K", min=0.0,
-                      description="Reference temperature of armature resistance")
-    alpha20a = Parameter(0.0, unit="1/K",
-                         description="Temperature coefficient of armature resistance")
-    La = Parameter(0.0015, unit="H", description="Armature inductance")
+    # the machine's nominal and armature data, declared as in PartialBasicDCMachine
+    VaNominal = PartialBasicDCMachine.VaNominal
+    IaNominal = PartialBasicDCMachine.IaNominal
+    wNominal = PartialBasicDCMachine.wNominal
+    TaNominal = PartialBasicDCMachine.TaNominal
+    Ra = PartialBasicDCMachine.Ra
+    TaRef = PartialBasicDCMachine.TaRef
+    alpha20a = PartialBasicDCMachine.alpha20a
+    La = PartialBasicDCMachine.La
 
     def build(self):
         super().build()
