@@ -493,22 +493,6 @@ def _structural_parameters(tree) -> dict:
     return out
 
 
-def _modifier_tree(component, local: str, value) -> dict:
-    """Constructor modifiers for the root model that set structural parameter ``local`` of
-    ``component``: one dict per level, keyed by each component's local name from the root
-    down (``{"controlUnit": {"axis[1]": {"controllerType": "PID"}}}``), whether the
-    component is declared at class level, created in build() or an element of a list.
-
-    The language merges them into what the declarations and build() give each component
-    (outer modifiers win, as in Modelica), so nothing else along the path is repeated here."""
-    level = {local: value}
-    c = component
-    while c._parent is not None:
-        level = {c._local: level}
-        c = c._parent
-    return level
-
-
 def _coerce_structural(name: str, current, value):
     """A --param value for a structural parameter, in the type of its current value."""
     if isinstance(value, list):
@@ -526,15 +510,16 @@ def _coerce_structural(name: str, current, value):
 
 
 def compile_with_overrides(model_cls, overrides: dict):
-    """compile_model with --param overrides: structural ones (of any component, however it
-    was created) become nested constructor modifiers of the root model, ``model_cls(**...)``,
-    so the model is built again with them; Real ones are compile_model's overrides.
+    """compile_model with --param overrides, by full name: compile_model applies a
+    structural one (of any component, however it was created) while the component is built,
+    over what its parent passes it (outer wins, as in Modelica), and a Real one to the
+    parameter values.
 
     Names are checked against the instance tree of the model as it is: a misspelt one gets
-    the closest names, a value of the wrong type or a variable a one-paragraph CLIError."""
+    the closest names, a value of the wrong type or a variable a one-paragraph CLIError
+    (a name that exists only after a structural change is left to compile_model)."""
     from .compiler.instantiate import instantiate
     from .compiler.pipeline import compile_model
-    from .lang.component import _merge_modifiers
     if not overrides:
         return compile_model(model_cls)
     tree = instantiate(model_cls)
@@ -542,17 +527,16 @@ def compile_with_overrides(model_cls, overrides: dict):
     real_names = set(tree.parameters) | set(tree.values) | set(tree.bindings)
     variables = {n for c in tree.components for v in getattr(c, "_variables", [])
                  for n in [v.name] + [e[0] for e in v.elements]}
-    real, modifiers = {}, {}
+    values = {}
     for name, value in overrides.items():
         if name in structural:
             comp, local = structural[name]
-            value = _coerce_structural(name, comp._structural[local], value)
-            modifiers = _merge_modifiers(modifiers, _modifier_tree(comp, local, value))
+            values[name] = _coerce_structural(name, comp._structural[local], value)
         elif name in real_names:
             if isinstance(value, str):
                 raise CLIError(f"--param {name}={value!r}: {name} is a Real parameter; give "
                                f"a number")
-            real[name] = value
+            values[name] = value
         elif name in variables:
             raise CLIError(f"--param {name}: {name} is a variable of the model, not a "
                            f"parameter; its start value is set in the model "
@@ -570,9 +554,8 @@ def compile_with_overrides(model_cls, overrides: dict):
                            (f"; did you mean {', '.join(hint)}?" if hint else
                             "; `acausal check MODEL.py --dump instantiate` lists them"))
         else:
-            real[name] = value
-    model = model_cls(**modifiers) if modifiers else model_cls
-    return compile_model(model, real or None)
+            values[name] = value
+    return compile_model(model_cls, values)
 
 
 # ---------------------------------------------------------------------------------------------
