@@ -32,7 +32,10 @@ def options_for(compiled: CompiledModel, start_time=None, stop_time=None, interv
     if solver == "cvodes" and not compiled.emitted.is_ode:
         raise ModelError(f"CVODES needs an ODE, but {compiled.name} has algebraic iteration "
                          f"variables ({', '.join(s.name() for s in compiled.emitted.z)}); "
-                         f"use --solver idas")
+                         f"use --solver idas (or radau)")
+    if solver == "radau" and tol < 1e-14:
+        raise ModelError(f"the Radau integrator needs a tolerance of at least 1e-14 (rounding "
+                         f"bounds its error estimate), got {tol:g}")
     return SimulationOptions(t0, tf, float(interval), tol, solver)
 
 

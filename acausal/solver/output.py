@@ -83,9 +83,11 @@ class ResultAssembly:
         return plan, f
 
 
-    #: up to this many iteration variables in one level the output points are polished with
-    #: batched dense LUs (numpy); otherwise with one sparse LU per point (f_newton)
+    #: levels are used up to this many iteration variables in a level and this many levels
+    #: (each level costs a mapped call and a batched LU per block of points: a long chain of
+    #: small blocks is cheaper as one sparse LU per point, f_newton)
     DENSE_POLISH_MAX = 100
+    POLISH_LEVELS_MAX = 8
 
     def polishing_levels(self, Jz):
         """The algebraic equations in levels for the polishing: the block lower triangular
@@ -96,8 +98,10 @@ class ResultAssembly:
         variables). The Jacobian of a level holds only the diagonal blocks of dg/dz (the
         coupling to earlier levels is taken into account by evaluating the residuals at the
         polished earlier values), which costs a fraction of the full Jacobian (Fourbar1: 4100
-        instead of 23700 operations a point). None where a level is larger than
-        DENSE_POLISH_MAX."""
+        instead of 23700 operations a point). None (one sparse Newton step a point instead)
+        where a level is larger than DENSE_POLISH_MAX, there are more than POLISH_LEVELS_MAX
+        levels, or a block is not square or depends on a later one (btf gives neither for a
+        structurally regular system; the check keeps the prefix of levels sound)."""
         sp = Jz.sparsity()
         nb, rowperm, colperm, rowblock, colblock = sp.btf()[:5]
         owner = np.empty(self.nz, dtype=int)           # block of each variable
@@ -110,7 +114,12 @@ class ResultAssembly:
         for b in range(nb):
             deps = {owner[c] for r in rowperm[rowblock[b]:rowblock[b + 1]]
                     for c in pattern[r]} - {b}
+            if rowblock[b + 1] - rowblock[b] != colblock[b + 1] - colblock[b] or \
+                    any(dep > b for dep in deps):
+                return None
             level[b] = 1 + max((level[d] for d in deps), default=-1)
+        if nb and level.max() + 1 > self.POLISH_LEVELS_MAX:
+            return None
         alg, z, a = self.dae["alg"], self.dae["z"], self.em.args()
         levels = []
         for lv in range(int(level.max()) + 1 if nb else 0):

@@ -79,7 +79,8 @@ inconsistent z0 is first made consistent by Newton's method on g(t0, x0, z, p) =
 Failures raise RuntimeError naming the time and the reason: step size too small
 (0.1 |h| <= uround |t|; the message gives the reason of the last rejection: Newton iteration
 diverged or did not converge, non-finite values, error test), iteration matrix repeatedly
-singular, max_steps (accepted and rejected) reached, no consistent z0, F not finite at t0.
+singular, max_steps (accepted and rejected) between two output points reached (SUNDIALS'
+mxstep), no consistent z0, F not finite at t0.
 """
 from __future__ import annotations
 
@@ -138,8 +139,8 @@ class RadauIntegrator:
 
     ``rtol`` (scalar) and ``atol`` (scalar, or per variable: nx + nz entries, states first)
     are fixed at construction; ``radau5_tolerances`` selects RADAU5's transformation of them
-    (see the module docstring); ``max_steps`` bounds the steps, accepted and rejected, of one
-    :meth:`integrate` call.  Build once per model and call :meth:`integrate` for each run;
+    (see the module docstring); ``max_steps`` bounds the steps, accepted and rejected, from
+    one output point to the next (as SUNDIALS' max_num_steps).  Build once per model and call :meth:`integrate` for each run;
     after a call ``stats`` holds its counters (steps, accepted, rejected (after the first
     accepted step, as RADAU5 counts them), newton (iterations = evaluations of the 3 stages),
     jacobians, decompositions)."""
@@ -279,7 +280,8 @@ class RadauIntegrator:
 
     def _bind(self, fn, args, results):
         """A no-argument evaluator of ``fn`` reading ``args`` and writing ``results``
-        (contiguous float arrays, kept alive by self; CasADi does not check their sizes)."""
+        (contiguous float arrays, kept alive by self; CasADi checks only that each is large
+        enough, the assertions here that each has exactly the size of its argument)."""
         buf, evaluate = fn.buffer()
         for i, a in enumerate(args):
             a = a if isinstance(a, memoryview) else memoryview(a)
@@ -377,6 +379,7 @@ class RadauIntegrator:
         nout = len(tlist)
         tend = tlist[-1]
         steps = accepted = rejected = newton = jacobians = decompositions = 0
+        steps_at_output = 0     # steps taken when the last output point was passed
 
         x = t0
         hmaxn = tend - t0
@@ -429,9 +432,9 @@ class RadauIntegrator:
                 need_jac = need_dec = False
                 # --- label 30: the step x -> x + h
                 steps += 1
-                if steps > max_steps:
-                    raise RuntimeError(f"Radau: max_steps = {max_steps} reached at "
-                                       f"t = {x:.10g} (h = {h:.3g})")
+                if steps - steps_at_output > max_steps:
+                    raise RuntimeError(f"Radau: max_steps = {max_steps} reached after the "
+                                       f"last output point, at t = {x:.10g} (h = {h:.3g})")
                 if 0.1 * abs(h) <= abs(x) * UROUND:
                     raise RuntimeError(f"Radau: the step size became too small at "
                                        f"t = {x:.10g} (h = {h:.3g}"
@@ -530,7 +533,7 @@ class RadauIntegrator:
                     j = nout if last else bisect_right(tlist, x, k)
                     s = ((times[k:j] - x) / hold)[:, None]
                     out[k:j] = y + s * (cont[0] + (s - C2M1) * (cont[1] + (s - C1M1) * cont[2]))
-                    k = j
+                    k, steps_at_output = j, steps
                 caljac = False
                 if last:
                     return

@@ -3,8 +3,10 @@
 The run is split into segments at time events (instants known in advance: relations of
 time and parameters, such as a Step's startTime, and time-table breakpoints). Each segment is
 integrated by SUNDIALS through ``casadi.integrator`` (CVODES for an ODE, IDAS for an index-1
-DAE), or on request by the Radau IIA integrator of :mod:`.radau`, on the output grid in chunks; between events every condition is frozen, so the
-integrator sees a smooth model. After each chunk the crossings are checked and located, and
+DAE), or on request by the Radau IIA integrator of :mod:`.radau`, on the output grid in
+chunks; between events every condition is frozen, so the integrator sees a smooth model. A
+Simulator holds function buffers bound to its work arrays: one thread at a time may run it.
+After each chunk the crossings are checked and located, and
 at an event the result gets the left limit, the event iteration runs and the result gets the
 right limit (:mod:`.events`); ``terminate`` ends the run with status 'terminated'. Where the
 states chosen at compile time stop determining the algebraic variables, states are chosen
@@ -177,21 +179,29 @@ class Simulator(EventHandling, TimeTables, ResultAssembly):
         blocks = -(-n // B)
 
         def call(*args):
-            # column-major memory of a (rows x B) block = a C-ordered (B x rows) array
-            ins = []
+            # column-major memory of a (rows x B) block = a C-ordered (B x rows) array; an
+            # argument the same for every point is one such block, bound once
+            per_point, fixed = [], []
             for k, x in enumerate(args):
                 x = np.asarray(x, dtype=float)
-                if x.shape[1] == n:
+                if x.ndim != 2 or x.shape[0] != f.nnz_in(k) or x.shape[0] != f.numel_in(k) \
+                        or x.shape[1] not in (1, n):
+                    raise ValueError(f"mapped {f.name()}: argument {k} has shape {x.shape}; "
+                                     f"expected ({f.numel_in(k)}, 1 or {n}), dense")
+                if x.shape[1] == n and n != 1:
                     xt = np.empty((blocks * B, x.shape[0]))
                     xt[:n] = x.T
                     xt[n:] = x[:, -1] if n else 0.0
+                    per_point.append((k, xt))
                 else:
-                    xt = np.repeat(x.T, blocks * B, axis=0)
-                ins.append(xt)
+                    xt = np.ascontiguousarray(np.broadcast_to(x.T, (B, x.shape[0])))
+                    fixed.append(xt)
+                    if xt.shape[1]:
+                        buf.set_arg(k, memoryview(xt))
             outs = [np.empty((blocks * B * f.size2_out(k), f.size1_out(k)))
                     for k in range(f.n_out())]
             for b in range(blocks):
-                for k, xt in enumerate(ins):
+                for k, xt in per_point:
                     if xt.shape[1]:
                         buf.set_arg(k, memoryview(xt[b * B:(b + 1) * B]))
                 for k, o in enumerate(outs):
@@ -266,20 +276,22 @@ class Simulator(EventHandling, TimeTables, ResultAssembly):
             raise IntegrationFailure.from_outputs(str(err), X, Z) from err
         return X.T, Z.T
 
-    #: integrator steps per call at the most (then the run fails with the result kept)
+    #: integrator steps from one output point to the next at the most (then the run fails
+    #: with the result kept)
     MAX_STEPS = 100000
 
     def _radau(self, tol):
-        """The Radau IIA integrator of the integrated DAE at relative tolerance tol (built
-        once per tolerance and DAE; the absolute tolerances as for IDAS)."""
-        key = (tol, id(self.dae_integrated))
-        cache = self.__dict__.setdefault("_radau_integrators", {})
-        if key not in cache or cache[key][0] is not self.dae_integrated:
+        """The Radau IIA integrator of the integrated DAE at relative tolerance tol (the
+        absolute tolerances as for IDAS); the last one is kept for the next call with the
+        same DAE, tolerance and step limit."""
+        key = (self.dae_integrated, tol, self.MAX_STEPS)
+        cached = getattr(self, "_radau_integrator", None)
+        if cached is None or cached[0][0] is not key[0] or cached[0][1:] != key[1:]:
             atol = self._absolute_tolerances(tol)
-            cache[key] = (self.dae_integrated, RadauIntegrator(
+            cached = self._radau_integrator = (key, RadauIntegrator(
                 self.dae_integrated, tol, tol * 1e-2 if atol is None else atol,
                 max_steps=self.MAX_STEPS))
-        return cache[key][1]
+        return cached[1]
 
     #: absolute tolerance (times the nominal value where there is one) of the accelerations
     #: of an index-reduced system: far above their size, so out of IDAS' error test in effect
@@ -290,7 +302,7 @@ class Simulator(EventHandling, TimeTables, ResultAssembly):
         nominal value (Modelica's convention), else tol * 1e-2; the accelerations
         (_accelerations) ACCELERATION_ATOL * (|nominal| or 1). None when no variable has a
         nominal value and there are no accelerations (then the scalar tol * 1e-2 applies).
-        Used with IDAS."""
+        Used with IDAS and Radau (CasADi's CVODES takes a scalar)."""
         if not hasattr(self, "_nominals"):
             variables = self.compiled.alias.variables
             nominal = [self._nominal_value(getattr(variables.get(s.name()), "nominal", None))
@@ -312,10 +324,12 @@ class Simulator(EventHandling, TimeTables, ResultAssembly):
         """Indices (into z) of the algebraic variables that are derivatives of order two or
         more after index reduction (dummy derivatives der(der(q)) of positions): the
         accelerations. IDAS' error estimate of them is noisy where they come from a badly
-        conditioned linear system (SP7's light rods: 100 times the steps with them in the
+        conditioned linear system (SP7's light rods: 60 times the run time with them in the
         test), yet leaving every algebraic variable out (IDAS' suppressalg) costs the states
         their accuracy (Fourbar1 at rtol 1e-6: j1.w off by 1e-2 against 2e-5 with all in,
-        1e-4 with only the accelerations out). Positions, velocities and forces stay in."""
+        1e-4 with only these out). Positions, velocities, forces and the other algebraic
+        variables (a body's angular acceleration z_a, which is not a dummy derivative) stay
+        in."""
         dummies = set(self.compiled.reduced.dummies)
         return np.array([k for k, s in enumerate(self.em.z)
                          if s.name() in dummies and s.name().startswith("der(der(")],

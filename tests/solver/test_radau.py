@@ -174,8 +174,18 @@ def test_blow_up_raises_with_the_time():
 
 def test_max_steps_raises():
     integ = RadauIntegrator(oscillator(), 1e-6, 1e-6, max_steps=20)
-    with pytest.raises(RuntimeError, match=r"max_steps = 20 reached at t = "):
+    with pytest.raises(RuntimeError, match=r"max_steps = 20 reached after the last output "
+                                           r"point, at t = "):
         integ.integrate(0.0, [5.0], [1.0, 0.0], [], [ZETA, OMEGA])
+
+
+def test_max_steps_counts_from_the_last_output_point():
+    """As SUNDIALS' max_num_steps: a long run with many output points may take many more
+    steps in all than max_steps."""
+    integ = RadauIntegrator(oscillator(), 1e-6, 1e-6, max_steps=20)
+    times = np.linspace(0.05, 5.0, 100)
+    integ.integrate(0.0, times, [1.0, 0.0], [], [ZETA, OMEGA])
+    assert integ.stats["steps"] > 40
 
 
 def test_no_consistent_z0_raises():
