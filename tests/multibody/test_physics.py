@@ -28,7 +28,8 @@ from acausal.compiler.pipeline import compile_model
 from acausal.library.blocks.sources import Constant
 from acausal.library.mechanics import multibody as mb
 from acausal.library.mechanics import rotational as rot
-from acausal.simulate import simulate
+from acausal.simulate import options_for, simulate
+from acausal.solver.simulate import Simulator, parameter_vector
 
 G = 9.80665
 MODELS = Path(__file__).resolve().parents[2] / "models" / "msl"
@@ -296,6 +297,27 @@ def test_fourbar_loop_closes():
     Ta = np.stack([[res[f"{a}.R.T[{i},{j}]"] for j in (1, 2, 3)] for i in (1, 2, 3)])
     Tb = np.stack([[res[f"{b}.R.T[{i},{j}]"] for j in (1, 2, 3)] for i in (1, 2, 3)])
     assert dr < 1e-9 and np.max(np.abs(Ta - Tb)) < 1e-9
+
+
+def test_fourbar_polishing_by_levels_is_a_full_newton_step():
+    """The output points' algebraic variables polished level by level (positions, then
+    accelerations and forces, each with its diagonal blocks' Jacobian) agree with one full
+    sparse Newton step on all of them; a filter that asks for positions only takes the first
+    level and gives the same positions."""
+    c = compile_model(load_model("Fourbar1"))
+    by_levels = Simulator(c)
+    assert [len(cols) for _, cols, _ in by_levels.polish_levels] == [6, 16]
+    full = Simulator(c)
+    full.polish_levels = None
+    opts = options_for(c, stop_time=1.0)
+    p = parameter_vector(c)
+    a, b = by_levels.run(opts, p), full.run(opts, p)
+    for name in ("j2.s", "rev.phi", "der(der(j4.phi))", "b3.frame_b.f[1]", "rev.frame_b.t[1]"):
+        scale = 1.0 + np.max(np.abs(b[name]))
+        assert np.max(np.abs(a[name] - b[name])) < 1e-8 * scale, name
+    positions = by_levels.run(opts, p, variable_filter=r"^j2\.s$")
+    assert by_levels._polish_count == 1
+    np.testing.assert_array_equal(positions["j2.s"], a["j2.s"])
 
 
 class SlidingCrank(Model):
