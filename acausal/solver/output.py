@@ -172,10 +172,10 @@ class ResultAssembly:
         return Zn
 
     def _output_columns(self, Xm, Zm, Pm, Dm, T):
-        """The result columns as an (points x columns) array: the rows the plan uses of every
-        source (states, algebraic, discrete, parameters, computed outputs, constants)
-        stacked once, the columns gathered from that in one indexing operation, then the
-        signs applied."""
+        """The result columns as a C-ordered (points x columns) array, filled kind by kind
+        (states, algebraic, discrete, parameters, computed outputs, constants) with one
+        indexing operation each; then the signs applied. (The computed outputs come from the
+        mapped function point by point already, so their gather runs along rows.)"""
         plan, f = self._plan
         n = len(T)
         if f.numel_out():
@@ -183,24 +183,18 @@ class ResultAssembly:
         else:
             F = np.zeros((0, n))
         sources = {"x": Xm, "z": Zm, "d": Dm, "p": Pm, "f": F}
-        used = {kind: sorted({k for kd, k, _ in plan if kd == kind}) for kind in sources}
-        blocks, position = [], {}
-        for kind, rows in used.items():
-            for r in rows:
-                position[kind, r] = len(position)
-            if rows:
-                blocks.append(np.broadcast_to(sources[kind][rows], (len(rows), n)))
-        consts = [k for kind, k, _ in plan if kind == "c"]
+        data = np.empty((n, len(plan)))
+        for kind, source in sources.items():
+            cols = [j for j, q in enumerate(plan) if q[0] == kind]
+            if cols:
+                data[:, cols] = source.T[:, [plan[j][1] for j in cols]]
+        consts = [j for j, q in enumerate(plan) if q[0] == "c"]
         if consts:
-            blocks.append(np.broadcast_to(np.array(consts)[:, None], (len(consts), n)))
-        stacked = np.vstack(blocks) if blocks else np.zeros((0, n))
-        const_index = iter(range(len(position), len(position) + len(consts)))
-        index = [next(const_index) if kind == "c" else position[kind, k]
-                 for kind, k, _ in plan]
-        data = stacked[index]
+            data[:, consts] = np.array([plan[j][1] for j in consts])
         negative = [j for j, (_, _, sign) in enumerate(plan) if sign < 0]
-        data[negative] *= -1.0
-        return data.T
+        if negative:
+            data[:, negative] *= -1.0
+        return data
 
     def _result(self, rows, p, status, message, events):
         T = np.concatenate(rows.t) if rows.t else np.zeros(0)
