@@ -161,6 +161,24 @@ def test_motors_at_rest_and_in_motion(default_run):
         assert np.max(np.abs(cur)) < (39.8 if i < 7 else 17.0)
 
 
+def test_an_independent_integrator_gives_the_same_motion(compiled, default_run):
+    """The first 4 s integrated by Radau IIA (acausal.solver.radau) instead of IDAS: the
+    joint angles agree to 1e-5 rad and the motor currents to 1e-3 of their range (both
+    integrators at the model's rtol 1e-6)."""
+    res = simulate(compiled, solver="radau", stop_time=4.0,
+                   variable_filter=SP7_MODULE.OUTPUT_FILTER)
+    assert res.status == "ok"
+    ref = default_run
+    k = len(res.time) - 1                     # (the last row is the stop time, off the grid)
+    assert np.array_equal(res.time[:k], ref.time[:k])
+    res = {n: res[n][:k] for n in res.names}
+    assert np.max(np.abs(_joints(res) - _joints(ref)[:k])) < 1e-5
+    for i in range(1, 8):
+        name = f"controlUnit.axis[{i}].current"
+        span = np.ptp(ref[name][:k]) + 1e-3
+        assert np.max(np.abs(res[name] - ref[name][:k])) < 1e-3 * span, name
+
+
 def test_thirty_runs_are_bit_identical(compiled):
     first = simulate(compiled, stop_time=0.5, variable_filter=SP7_MODULE.OUTPUT_FILTER)
     for _ in range(29):
