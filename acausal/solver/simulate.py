@@ -243,19 +243,39 @@ class Simulator(EventHandling, TimeTables, ResultAssembly):
                                                           np.concatenate([p, d]))
         options = self._integrator_options(opts)
         pd = np.concatenate([p, d])
-        F = ca.integrator("F", opts.solver, self.dae_integrated, float(t0),
-                          list(map(float, times)), options)
         try:
-            return self._run_integrator(F, x, z, pd, len(times))
+            return self._run_integrator(self._integrator(opts.solver, t0, times, options),
+                                        x, z, pd, len(times))
         except RuntimeError as err:
             if "IDACalcIC" not in str(err):
                 raise
             # IDAS' own consistent-initial-value search can fail where (x, z) is already
             # consistent (a restart between output points): start from it as it is
             options["calc_ic"] = False
-            F = ca.integrator("F", opts.solver, self.dae_integrated, float(t0),
-                              list(map(float, times)), options)
-            return self._run_integrator(F, x, z, pd, len(times))
+            return self._run_integrator(self._integrator(opts.solver, t0, times, options),
+                                        x, z, pd, len(times))
+
+    #: integrators kept for reuse (a run with the same grid and options, e.g. a parameter
+    #: study, skips building them again: SP7 0.2 s of its 1.5 s)
+    INTEGRATOR_CACHE = 4
+
+    def _integrator(self, solver, t0, times, options):
+        """casadi.integrator of the integrated DAE from t0 over the output times, built once
+        per (DAE, solver, grid, options) among the last INTEGRATOR_CACHE ones."""
+        grid = tuple(map(float, times))
+        key = (id(self.dae_integrated), solver, float(t0), grid,
+               tuple(sorted((k, tuple(v) if isinstance(v, list) else v)
+                            for k, v in options.items())))
+        cache = self.__dict__.setdefault("_integrators", {})
+        hit = cache.get(key)
+        if hit is not None and hit[0] is self.dae_integrated:
+            cache[key] = cache.pop(key)             # most recently used last
+            return hit[1]
+        F = ca.integrator("F", solver, self.dae_integrated, float(t0), list(grid), options)
+        cache[key] = (self.dae_integrated, F)
+        while len(cache) > self.INTEGRATOR_CACHE:
+            cache.pop(next(iter(cache)))
+        return F
 
     def _run_integrator(self, F, x, z, pd, n):
         """(X, Z) at the n output points of integrator F from (x, z) with parameters pd,

@@ -30,6 +30,17 @@ def test_two_runs_are_bit_identical(model):
     assert simulate(c).data.tobytes() == simulate(c).data.tobytes()
 
 
+def test_reused_integrators_give_the_results_of_fresh_ones():
+    """A parameter study on one compiled model (the integrator of a grid is built once and
+    reused): each run equals, bit for bit, the run of a freshly compiled model."""
+    c = compile_model(CartesianPendulum)
+    runs = [simulate(c, parameters={"L": L}) for L in (1.3, 0.9, 1.3)]
+    assert runs[0].data.tobytes() == runs[2].data.tobytes()
+    fresh = simulate(compile_model(CartesianPendulum), parameters={"L": 0.9})
+    assert runs[1].data.tobytes() == fresh.data.tobytes()
+    assert not np.array_equal(runs[0]["x"], runs[1]["x"])
+
+
 _CHILD = r"""
 import hashlib, json, sys
 sys.path.insert(0, sys.argv[1])
