@@ -52,6 +52,11 @@ def main(argv=None):
     span = res.time[-1] - res.time[0]
     print(f"default trajectory: {span:.1f} s simulated in {wall:.2f} s wall, real-time factor "
           f"{span / wall:.2f} (goal >= 100), status {res.status}")
+    t = time.perf_counter()
+    simulate(compiled, variable_filter=module.OUTPUT_FILTER)
+    again = time.perf_counter() - t
+    print(f"  again (its integrator reused, as in a parameter study): {again:.2f} s, real-time "
+          f"factor {span / again:.2f}")
 
     walls = {}
     for mode in ("AtDiscontinuities", "Always"):
