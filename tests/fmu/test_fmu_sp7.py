@@ -4,6 +4,7 @@ over the first 6 s of the default trajectory (the head flag, a heave down and up
 start of the harmonic motion with the seat turning)."""
 from __future__ import annotations
 
+import os
 import sys
 from pathlib import Path
 
@@ -44,9 +45,19 @@ def fmus(sp7, build_fmu):
     return {kind: build_fmu("SP7", compiled, *kind) for kind in KINDS}
 
 
+@pytest.fixture(scope="module")
+def validations(fmus):
+    """fmpy's validate_fmu of each kind, the four side by side in worker processes (fmpy
+    parses each of SP7's 7000 variable names with its grammar: ~50 s an FMU)."""
+    from concurrent.futures import ProcessPoolExecutor
+    with ProcessPoolExecutor(max_workers=min(len(KINDS), os.cpu_count() or 1)) as pool:
+        problems = pool.map(validate_fmu, [str(fmus[kind]) for kind in KINDS])
+        return dict(zip(KINDS, problems))
+
+
 @pytest.mark.parametrize("kind", KINDS, ids=KIND_IDS)
-def test_sp7_fmu_validates(fmus, kind):
-    assert validate_fmu(str(fmus[kind])) == []
+def test_sp7_fmu_validates(validations, kind):
+    assert validations[kind] == []
 
 
 def test_sp7_fmus_match_the_in_process_result(sp7, fmus, tmp_path):
