@@ -1,27 +1,21 @@
-"""models/msl/DCPM_Start.py and DCPM_CurrentControlled.py against the MSL 4.0.0 reference
-results (Dymola).
-
-Each model is simulated with its own experiment settings (those of the reference run), the
-result is written to CSV and compared with the reference twice: with the project's
-``acausal.result.compare`` and with the independent tool ``tools/compare_results.py`` of the
-shared folder (exit status 0), both with the MSL regression tolerance rel = 2e-3. The
-reference of DCPM_CurrentControlled comes from the MSL 3.2.3 regression run (the 4.0.0 file
-is not in the shared folder); the model is the same in both versions (only the
-enumeration of LimPID's initType was renamed, InitPID to Init).
+"""models/msl/DCPM_Start.py and DCPM_CurrentControlled.py: their experiments are those of
+the MSL reference runs, and the physics checks beyond the reference results (analytic steady
+states, the current controller's limits). The comparison with the MSL references themselves,
+with the project's acausal.result.compare and with the shared folder's tools/compare_results.py,
+is in test_msl_references.py for every example. The reference of DCPM_CurrentControlled comes
+from the MSL 3.2.3 regression run (the 4.0.0 file is not in the shared folder); the model is the
+same in both versions (only the enumeration of LimPID's initType was renamed, InitPID to Init).
 """
 from __future__ import annotations
 
 import importlib.util
 import json
 import math
-import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-from acausal.result.compare import compare
 from acausal.simulate import simulate
 
 MODELS = Path(__file__).resolve().parents[2] / "models" / "msl"
@@ -55,25 +49,6 @@ def test_experiment_is_the_reference_run_s(name, msl_reference):
     assert (exp.start_time, exp.stop_time) == (ref["start_time"], ref["stop_time"])
     assert exp.interval == pytest.approx(ref["interval"])
     assert exp.tolerance == pytest.approx(ref["tolerance"])
-
-
-@pytest.mark.parametrize("name", NAMES)
-def test_matches_msl_reference(name, results, msl_reference, compare_tool, tmp_path):
-    folder = msl_reference(name)
-    signals = json.loads((folder / "experiment.json").read_text())["signals"]
-    res = results(name)
-    assert res.status == "ok", res.message
-    csv = tmp_path / f"{name}.csv"
-    res.to_csv(csv)
-    reference = folder / "reference.csv"
-
-    report = compare(reference, csv, rel=2e-3)
-    assert sorted(s.name for s in report.signals) == sorted(signals)
-    assert report.passed, str(report)
-
-    tool = subprocess.run([sys.executable, str(compare_tool), str(reference), str(csv),
-                           "--rel", "2e-3"], capture_output=True, text=True)
-    assert tool.returncode == 0, tool.stdout + tool.stderr
 
 
 def test_start_reaches_the_analytic_steady_states(results):
