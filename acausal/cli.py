@@ -494,19 +494,16 @@ def _structural_parameters(tree) -> dict:
 
 
 def _coerce_structural(name: str, current, value):
-    """A --param value for a structural parameter, in the type of its current value."""
+    """A --param value for a structural parameter, in the type of its current value
+    (acausal.lang.coerce_structural); CLIError saying what to give otherwise."""
+    from .lang.component import coerce_structural
     if isinstance(value, list):
         raise CLIError(f"--param {name}: a structural parameter takes one value, not a list")
-    kinds = {bool: "true or false", int: "an integer", str: "a quoted string"}
-    want = next((k for k in kinds if type(current) is k), None)
-    if want is bool and type(value) is int and value in (0, 1):
-        return bool(value)
-    if want is int and type(value) is float and value.is_integer():
-        return int(value)
-    if want is not None and type(value) is not want:
+    try:
+        return coerce_structural(current, value)
+    except ValueError as kind:
         raise CLIError(f"--param {name}={value!r}: the structural parameter {name} is "
-                       f"{current!r} now; give {kinds[want]}")
-    return value
+                       f"{current!r} now; give {kind}") from None
 
 
 def compile_with_overrides(model_cls, overrides: dict):

@@ -13,6 +13,7 @@ sub-component or connector is its object.
 from __future__ import annotations
 
 import difflib
+import numbers
 from dataclasses import dataclass
 
 import casadi as ca
@@ -41,9 +42,9 @@ class ParameterError(ModelError):
 
 def _change_hint(component, name: str, full: str) -> str:
     """Where to change a parameter: in the model or with --param (a structural parameter of
-    a sub-component too: the CLI passes it down as a modifier); for a structural one of a
-    sub-component, also the model's own structural parameter that holds the same value, if
-    any, since the model may pass that one down."""
+    a sub-component too: the CLI gives it to compile_model by its full name); for a
+    structural one of a sub-component, also the model's own structural parameter that holds
+    the same value, if any, since the model may pass that one down."""
     hint = f"Change it in the model or with --param {full}=VALUE."
     structural = getattr(component, "_structural", None) or {}
     if name not in structural or getattr(component, "_parent", None) is None:
@@ -60,7 +61,35 @@ def _change_hint(component, name: str, full: str) -> str:
     return hint
 
 
+_STRUCTURAL_KINDS = {bool: "true or false", int: "an integer", str: "a string"}
+
+
+def coerce_structural(default, value):
+    """``value`` for a structural parameter declared with ``default``, in the type of the
+    default: a bool from True/False, 0/1 or the strings true/false/yes/no/1/0, an int from any
+    integer or an integral float, a str as it is; ValueError naming the kind wanted
+    otherwise. No check where the default is None or of another type (a table, a float)."""
+    want = next((k for k in _STRUCTURAL_KINDS if type(default) is k), None)
+    if want is bool:
+        if isinstance(value, (bool, np.bool_)):
+            return bool(value)
+        if isinstance(value, numbers.Integral) and value in (0, 1):
+            return bool(value)
+        if isinstance(value, str) and value.lower() in ("true", "false", "yes", "no", "1", "0"):
+            return value.lower() in ("true", "yes", "1")
+    elif want is int:
+        if isinstance(value, numbers.Integral) and not isinstance(value, (bool, np.bool_)):
+            return int(value)
+        if isinstance(value, float) and value.is_integer():
+            return int(value)
+    elif want is None or isinstance(value, want):
+        return value
+    raise ValueError(_STRUCTURAL_KINDS[want])
+
+
 def _fmt_value(v):
+    if isinstance(v, (str, bool)):
+        return repr(v)
     a = np.asarray(v, dtype=float)
     if a.size == 1:
         return f"{float(a.ravel()[0]):g}"
@@ -355,9 +384,12 @@ class Component:
         if overrides and decl.structural and self.full_name(attr) in overrides:
             value = overrides[self.full_name(attr)]
             self._table.consumed_overrides.add(self.full_name(attr))
-            if isinstance(decl.default, bool) and isinstance(value, str):
-                value = value.lower() in ("true", "1", "yes")
         if decl.structural:
+            try:
+                value = coerce_structural(decl.default, value)
+            except ValueError as kind:
+                raise ParameterError(self, attr, f"a structural parameter declared as "
+                                                 f"{decl.default!r}; give {kind}", value) from None
             if decl.choices is not None and value not in decl.choices:
                 raise ParameterError(self, attr, f"must be one of {', '.join(map(repr, decl.choices))}",
                                      None)

@@ -11,8 +11,8 @@ import casadi as ca
 import numpy as np
 import pytest
 
-from acausal import (Component, Model, ModelError, ParameterError, Variable, connect,
-                     time)
+from acausal import (Component, Experiment, IntegerParameter, Model, ModelError, Parameter,
+                     ParameterError, Variable, connect, der, time)
 from acausal.compiler.pipeline import compile_model
 from acausal.compiler.structure import StructuralError
 from acausal.simulate import SimulationError, simulate
@@ -283,3 +283,38 @@ def test_failing_simulation_fails_fast_and_quietly(blow_up):
     lines = printed.count("\n")
     assert lines < 1000, f"{lines} lines printed"
     assert cpu < 2.0, cpu
+
+
+class _Cells(Component):
+    """n states x[i] = exp(-(i + 1) t); the sign of the decay flipped when ``grow``."""
+    n = IntegerParameter(2)
+    grow = Parameter(False)
+
+    def build(self):
+        self.x = Variable(shape=(self.n,), start=1.0, fixed=True)
+
+    def equations(self):
+        sign = 1.0 if self.grow else -1.0
+        return [der(self.x[i]) == sign * (i + 1) * self.x[i] for i in range(self.n)]
+
+
+class _CellsInBuild(Model):
+    experiment = Experiment(stop_time=0.5, interval=0.1)
+
+    def build(self):
+        self.cells = _Cells(n=3)
+
+
+@pytest.mark.parametrize("name, value, wanted", [
+    ("cells.n", 2.5, "give an integer"), ("cells.n", "two", "give an integer"),
+    ("cells.grow", 2, "give true or false")])
+def test_a_structural_override_of_the_wrong_type_names_the_parameter(name, value, wanted):
+    with pytest.raises(ParameterError, match=rf"parameter {re.escape(name)} = .*{wanted}"):
+        compile_model(_CellsInBuild, {name: value})
+
+
+def test_structural_overrides_are_coerced_to_the_declared_type():
+    c = compile_model(_CellsInBuild, {"cells.n": 4.0, "cells.grow": "true"})
+    assert len(c.emitted.x_names) == 4
+    res = simulate(c)
+    np.testing.assert_allclose(res["cells.x[4]"], np.exp(4 * res.time), rtol=1e-4)
